@@ -94,15 +94,18 @@ mod io;
 mod math;
 pub mod norm;
 pub mod rule;
+mod suggest;
 pub mod term;
 pub mod typed;
 mod variable;
 
 pub use coverage::{Coverage, Gap};
-pub use engine::{Engine, EngineBuilder, EngineSpec, Scratch};
-pub use error::{Error, EvalError, RuleError, SpecError};
+pub use engine::{Engine, EngineBuilder, EngineSpec, EvalError, Scratch, SpecError};
+pub use error::Error;
 #[cfg(feature = "std")]
-pub use io::{LoadError, Location};
+pub use io::{LoadError, Location, Within};
+pub use rule::RuleError;
+pub use suggest::{Names, Suggestion};
 pub use term::ShapeError;
 
 // The README's Rust examples run as doctests too, so they cannot rot.

@@ -1,8 +1,8 @@
 //! Loading bad rule bases: one file per error class in `tests/bad_files/`, each giving its
 //! error variant with the line, column and offending name; and no panic on hostile input.
 //!
-//! Each bad file starts with `// expect: <Variant>[(<inner variant>)] at <line>:<col> naming
-//! `<name>``. The test loads it with `Engine::load`, and checks the variant (by its `Debug`
+//! Each bad file starts with `// expect: <Variant>[(<inner variant>[(<innermost>)])] at
+//! <line>:<col> naming `<name>``. The test loads it with `Engine::load`, and checks the variant (by its `Debug`
 //! name), that the message contains `<path>:<line>:<col>`, and that it contains the name.
 
 // Strategies and helpers unwrap values they built valid: a failure there is a bug in the
@@ -83,10 +83,10 @@ fn every_bad_file_gives_its_error_with_position_and_name() {
         if variant != expect.variant {
             problems.push(format!("variant {variant}, expected {}", expect.variant));
         }
-        if let Some(inner) = &expect.inner
-            && !debug.contains(&format!("error: {inner}"))
-        {
-            problems.push(format!("inner error is not {inner}: {debug}"));
+        for inner in expect.inner.iter().flat_map(|i| i.split('(')) {
+            if !debug.contains(&format!("error: {inner}")) {
+                problems.push(format!("inner error is not {inner}: {debug}"));
+            }
         }
         if at != expect.position {
             problems.push(format!("at {at}, expected {}", expect.position));

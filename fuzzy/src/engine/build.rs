@@ -4,16 +4,17 @@ use alloc::format;
 use alloc::string::ToString;
 use alloc::vec::Vec;
 
+use super::SpecError;
 use super::{
     CompiledConsequent, CompiledInput, CompiledOutput, CompiledRule, Engine, EngineSpec, Fold, Op,
 };
 use crate::defuzz::{Grid, Sampling};
-use crate::error::{Names, suggest};
 use crate::norm::{SNormKind, TNormKind};
+use crate::rule::RuleError;
 use crate::rule::{Antecedent, Rule, Span};
+use crate::suggest::{Names, suggest};
 use crate::term::{MembershipFunction, Term};
 use crate::variable::Fallback;
-use crate::{RuleError, SpecError};
 
 /// Deepest antecedent tree an engine compiles (compilation recurses). Rule text stays far
 /// below it (at most `parse::MAX_PROPOSITIONS` propositions); rules built in code are

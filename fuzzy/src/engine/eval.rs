@@ -4,8 +4,8 @@ use alloc::vec;
 use alloc::vec::Vec;
 use core::ops::Range;
 
+use super::EvalError;
 use super::{CompiledOutput, Engine, Fold, Op};
-use crate::EvalError;
 use crate::defuzz::Defuzzifier;
 use crate::norm::{SNorm, TNorm, TNormKind};
 use crate::term::MembershipFunction;

@@ -16,6 +16,7 @@
 //! not per rule. Other operator sets take the general per-consequent path.
 
 mod build;
+mod error;
 mod eval;
 
 use alloc::string::String;
@@ -25,14 +26,15 @@ use core::ops::Range;
 
 use serde::{Deserialize, Serialize};
 
+use crate::Error;
 use crate::defuzz::{DefuzzifierKind, Grid};
 use crate::norm::{SNormKind, TNormKind};
 use crate::rule::{Hedge, Rule, RuleBase};
 use crate::term::Shape;
 use crate::variable::{Fallback, InputVariable, OutOfRange, OutputVariable, Universe};
-use crate::{Error, SpecError};
 
 pub(crate) use build::{MAX_POINTS, MAX_SAMPLES};
+pub use error::{EvalError, SpecError};
 pub use eval::Scratch;
 
 /// Everything an engine is made of, as plain data with names as strings.

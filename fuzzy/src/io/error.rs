@@ -4,8 +4,8 @@ use core::fmt;
 use std::path::PathBuf;
 use std::string::String;
 
-use crate::error::{Names, Suggestion};
-use crate::{RuleError, ShapeError, SpecError};
+use crate::suggest::{Names, Suggestion};
+use crate::{RuleError, SpecError};
 
 /// A place in a rule-base file: its path (if it came from a file) and a 1-based line and
 /// column (in characters).
@@ -41,7 +41,8 @@ impl fmt::Display for Location {
     }
 }
 
-/// ` in `inputs["e"].terms["NB"]`` or nothing.
+/// Where in a file's structure an error is, appended to messages as
+/// `` in `inputs["e"].terms["NB"]` `` (or nothing when empty).
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct Within(pub String);
 
@@ -189,72 +190,6 @@ pub enum LoadError {
         /// The name.
         name: String,
     },
-    /// Invalid membership-function parameters.
-    #[error("{at}: variable `{variable}`, term `{term}`: {error}")]
-    Shape {
-        /// The term's shape.
-        at: Location,
-        /// The variable.
-        variable: String,
-        /// The term.
-        term: String,
-        /// What is wrong with the parameters.
-        error: ShapeError,
-    },
-    /// A universe that is empty, reversed or not finite.
-    #[error(
-        "{at}: variable `{variable}`: universe must be finite with min < max (got [{min}, {max}])"
-    )]
-    Universe {
-        /// The variable's `range`.
-        at: Location,
-        /// The variable.
-        variable: String,
-        /// Lower bound as given.
-        min: f64,
-        /// Upper bound as given.
-        max: f64,
-    },
-    /// A variable without terms.
-    #[error("{at}: variable `{variable}` has no terms")]
-    NoTerms {
-        /// The variable's `terms`.
-        at: Location,
-        /// The variable.
-        variable: String,
-    },
-    /// An output grid with too few or too many points.
-    #[error("{at}: output `{variable}`: sampling needs {min} to {max} points (got {points})")]
-    Sampling {
-        /// The output's `sampling`.
-        at: Location,
-        /// The output variable.
-        variable: String,
-        /// Points requested.
-        points: usize,
-        /// Fewest allowed for the placement.
-        min: usize,
-        /// Most allowed for the number of terms (the loader bounds memory).
-        max: usize,
-    },
-    /// A fallback value that is not finite.
-    #[error("{at}: output `{variable}`: fallback value must be finite (got {value})")]
-    Fallback {
-        /// The output's `fallback`.
-        at: Location,
-        /// The output variable.
-        variable: String,
-        /// The value given.
-        value: f64,
-    },
-    /// No input or no output variable.
-    #[error("{at}: an engine needs at least one {kind} variable")]
-    Empty {
-        /// The `inputs` or `outputs` field.
-        at: Location,
-        /// `input` or `output`.
-        kind: &'static str,
-    },
     /// A rule that does not parse, names an unknown or wrong-role variable or term, or has
     /// a weight outside `[0, 1]`; `at` points at the offending word in the file.
     #[error("{at}: {error}")]
@@ -264,13 +199,26 @@ pub enum LoadError {
         /// What is wrong, with the rule's index, text and column.
         error: RuleError,
     },
-    /// Any other reason the engine cannot be built.
+    /// A specification that cannot be built: invalid shape parameters, a universe that is
+    /// empty, reversed or not finite, a variable without terms, an output grid with too few
+    /// or too many points, a fallback that is not finite, no input or no output variable;
+    /// `at` points at the term, field or section at fault (the file start for the rest).
     #[error("{at}: {error}")]
     Spec {
         /// The closest place found.
         at: Location,
-        /// Why.
+        /// Why, as the engine reports it without a file.
         error: SpecError,
+    },
+    /// A path whose extension names no known format.
+    #[error("cannot tell the format of {}: unknown extension `{extension}`; known: {known}", .path.display())]
+    UnknownFormat {
+        /// The file.
+        path: PathBuf,
+        /// Its extension (empty when it has none).
+        extension: String,
+        /// The extensions of the known formats.
+        known: Names,
     },
     /// An engine that no file can describe (a custom defuzzifier).
     #[error("output `{variable}`: a custom defuzzifier cannot be written to a file")]
@@ -308,16 +256,11 @@ impl LoadError {
             | LoadError::DuplicateField { at, .. }
             | LoadError::UnknownVariant { at, .. }
             | LoadError::DuplicateName { at, .. }
-            | LoadError::Shape { at, .. }
-            | LoadError::Universe { at, .. }
-            | LoadError::NoTerms { at, .. }
-            | LoadError::Sampling { at, .. }
-            | LoadError::Fallback { at, .. }
-            | LoadError::Empty { at, .. }
             | LoadError::Rule { at, .. }
             | LoadError::Spec { at, .. } => Some(at),
             LoadError::Read { .. }
             | LoadError::Write { .. }
+            | LoadError::UnknownFormat { .. }
             | LoadError::NotSerializable { .. }
             | LoadError::Serialize { .. } => None,
         }

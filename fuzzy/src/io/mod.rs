@@ -1,6 +1,11 @@
-//! Rule-base files in RON: loading with errors that point into the file, and saving back.
+//! Rule-base files: loading with errors that point into the file, and saving back.
 //!
-//! The format is described field by field in `docs/RON_FORMAT.md`. In short:
+//! Each format is a [`Format`] (a reader and a writer) registered by extension in
+//! [`FORMATS`]; [`Engine::load`] and [`Engine::save`] pick one by the path's extension. RON
+//! (`ron/`) is the native format; a new one is a file `io/NAME.rs` with a `Format` constant
+//! and one line in [`FORMATS`].
+//!
+//! The RON format is described field by field in `docs/RON_FORMAT.md`. In short:
 //!
 //! ```ron
 //! Engine(
@@ -31,460 +36,75 @@
 //! )
 //! ```
 //!
-//! Loading parses the text into file-level types (maps keep file order and duplicates),
-//! checks names, builds every shape through its constructor, parses every rule, and compiles
-//! the [`EngineSpec`]. Each failure becomes a [`LoadError`] with the file, line and column,
-//! found by scanning the source for the path of the item at fault (only when there is an
-//! error, so loading a valid file pays nothing for it).
 
 mod error;
-mod file;
-mod locate;
-mod shape;
+mod ron;
 
-use std::cell::OnceCell;
-use std::collections::HashMap;
 use std::path::Path;
 use std::string::{String, ToString};
 use std::vec::Vec;
 
-pub use error::{LoadError, Location};
+pub use error::{LoadError, Location, Within};
 
-use error::Within;
-use file::{EngineIn, EngineOut, Ordered};
-use locate::{Locator, Pos, Seg, field, key};
-use shape::RawShape;
+use crate::suggest::Names;
+use crate::{Engine, EngineSpec, SpecError};
 
-use crate::defuzz::{DefuzzifierKind, Sampling};
-use crate::error::{Names, suggest};
-use crate::rule::{RuleBase, parse_rule};
-use crate::term::Term;
-use crate::{Engine, EngineSpec, InputVariable, OutputVariable, RuleError, SpecError};
-
-// The engine's own limits (points per output; points × terms over all outputs), checked
-// here first so that the error points at the `sampling` field.
-use crate::engine::{MAX_POINTS, MAX_SAMPLES};
-
-/// The `ron` options of every file: newtype variants unwrapped (`Triangle(a: …)`, not
-/// `Triangle((a: …))`) and implicit `Some`, without an `#![enable(…)]` header.
-pub(crate) fn options() -> ron::Options {
-    use ron::extensions::Extensions;
-    ron::Options::default().with_default_extension(
-        Extensions::UNWRAP_NEWTYPES
-            | Extensions::UNWRAP_VARIANT_NEWTYPES
-            | Extensions::IMPLICIT_SOME,
-    )
+/// A file format: text → [`EngineSpec`] with located errors, and back.
+///
+/// The seam every format implements (RON today; MATLAB `.fis` and fuzzylite `.fll` next).
+/// `read` checks what only the text can place (names, shapes, rules, its own limits) and
+/// returns a specification; the caller compiles it and hands a compile error to `locate`,
+/// which places it in the same text.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Format {
+    /// File extensions, lowercase, without the dot.
+    pub(crate) extensions: &'static [&'static str],
+    /// Text (and the path it came from, for locations) → a specification.
+    pub(crate) read: fn(&str, Option<&Path>) -> Result<EngineSpec, LoadError>,
+    /// A compile error of a specification `read` returned, placed in the text.
+    pub(crate) locate: fn(&str, Option<&Path>, SpecError) -> LoadError,
+    /// A specification → text, or an error naming what the format cannot hold.
+    pub(crate) write: fn(&EngineSpec) -> Result<String, LoadError>,
 }
 
-fn pretty() -> ron::ser::PrettyConfig {
-    // Depth 4 is a variable's fields: shapes, ranges and sampling stay on one line each.
-    ron::ser::PrettyConfig::new()
-        .depth_limit(4)
-        .indentor("    ")
-}
+/// The extension table: every format, once. A new format is one line here.
+pub(crate) const FORMATS: &[Format] = &[ron::RON];
 
-/// What loading needs to turn a failure into a located error.
-struct Source<'a> {
-    src: &'a str,
-    path: Option<&'a Path>,
-    locator: OnceCell<Locator<'a>>,
-}
-
-impl<'a> Source<'a> {
-    fn new(src: &'a str, path: Option<&'a Path>) -> Self {
-        Source {
-            src,
-            path,
-            locator: OnceCell::new(),
-        }
-    }
-
-    fn locator(&self) -> &Locator<'a> {
-        self.locator.get_or_init(|| Locator::new(self.src))
-    }
-
-    fn at(&self, pos: Pos) -> Location {
-        Location {
-            path: self.path.map(Path::to_path_buf),
-            line: pos.line,
-            column: pos.col,
-        }
-    }
-
-    fn start(&self) -> Location {
-        self.at(Pos { line: 1, col: 1 })
-    }
-
-    /// The key position of the first entry found at one of `paths`, or the file start.
-    fn find(&self, paths: &[&[Seg]]) -> Location {
-        self.locator()
-            .find_any(paths)
-            .map_or_else(|| self.start(), |e| self.at(e.key))
-    }
-
-    /// `field` of variable `name` (an input or an output), or the variable itself.
-    fn variable(&self, name: &str, field_name: &str) -> Location {
-        let (i, o) = ([field("inputs"), key(name)], [field("outputs"), key(name)]);
-        let (fi, fo) = (
-            [i[0].clone(), i[1].clone(), field(field_name)],
-            [o[0].clone(), o[1].clone(), field(field_name)],
-        );
-        self.find(&[&fi, &fo, &i, &o])
-    }
-
-    /// Character `column` of rule `index` in the file.
-    fn rule(&self, index: usize, column: usize) -> Location {
-        let path = [field("rules"), Seg::Index(index)];
-        match self.locator().find(&path) {
-            Some(e) => self.at(self.locator().in_string(e, column.max(1))),
-            None => self.find(&[&[field("rules")]]),
-        }
-    }
-
-    fn rule_error(&self, error: RuleError) -> LoadError {
-        let (rule, column) = match &error {
-            RuleError::Syntax { rule, column, .. }
-            | RuleError::UnknownVariable { rule, column, .. }
-            | RuleError::UnknownTerm { rule, column, .. }
-            | RuleError::WrongRole { rule, column, .. }
-            | RuleError::Weight { rule, column, .. } => (*rule, *column),
-            RuleError::NoConsequent { rule } | RuleError::TooDeep { rule, .. } => (*rule, 1),
-        };
-        LoadError::Rule {
-            at: self.rule(rule, column),
-            error,
-        }
-    }
-
-    fn ron_error(&self, e: ron::error::SpannedError) -> LoadError {
-        use ron::Error as E;
-        let pos = Pos {
-            line: e.span.start.line,
-            col: e.span.start.col,
-        };
-        let at = self.at(pos);
-        let on_field = matches!(
-            e.code,
-            E::NoSuchStructField { .. }
-                | E::DuplicateStructField { .. }
-                | E::MissingStructField { .. }
-        );
-        let within = Within(self.locator().context(pos, on_field));
-        let names = |v: &[&str]| Names(v.iter().map(|s| (*s).to_string()).collect());
-        match e.code {
-            E::NoSuchStructField {
-                expected, found, ..
-            } => LoadError::UnknownField {
-                at,
-                suggestion: suggest(&found, expected.iter().copied()),
-                field: found,
-                within,
-                expected: names(expected),
-            },
-            E::MissingStructField { field, .. } => LoadError::MissingField {
-                at,
-                field: field.to_string(),
-                within,
-            },
-            E::DuplicateStructField { field, .. } => LoadError::DuplicateField {
-                at,
-                field: field.to_string(),
-                within,
-            },
-            E::NoSuchEnumVariant {
-                expected,
-                found,
-                outer,
-            } => LoadError::UnknownVariant {
-                at,
-                kind: kind_name(outer.as_deref()).to_string(),
-                suggestion: suggest(&found, expected.iter().copied()),
-                found,
-                within,
-                expected: names(expected),
-            },
-            E::ExceededRecursionLimit => LoadError::TooDeep {
-                at,
-                limit: RECURSION_LIMIT,
-                within,
-            },
-            E::Eof => LoadError::Syntax {
-                at,
-                message: "the file ends early".to_string(),
-                within,
-            },
-            code if at_end(pos, self.src) => {
-                let message = std::format!(
-                    "the file ends early: {}",
-                    lowercase_first(&code.to_string())
-                );
-                LoadError::Syntax {
-                    at,
-                    message,
-                    within,
-                }
-            }
-            code => LoadError::Syntax {
-                at,
-                message: lowercase_first(&code.to_string()),
-                within,
-            },
-        }
-    }
-
-    fn spec_error(&self, e: SpecError) -> LoadError {
-        match e {
-            SpecError::Universe { variable, min, max } => LoadError::Universe {
-                at: self.variable(&variable, "range"),
-                variable,
-                min,
-                max,
-            },
-            SpecError::NoTerms { variable } => LoadError::NoTerms {
-                at: self.variable(&variable, "terms"),
-                variable,
-            },
-            SpecError::Sampling {
-                variable,
-                points,
-                min,
-                max,
-            } => LoadError::Sampling {
-                at: self.variable(&variable, "sampling"),
-                variable,
-                points,
-                min,
-                max,
-            },
-            SpecError::Fallback { variable, value } => LoadError::Fallback {
-                at: self.variable(&variable, "fallback"),
-                variable,
-                value,
-            },
-            SpecError::Empty { kind } => {
-                let f = if kind == "input" { "inputs" } else { "outputs" };
-                LoadError::Empty {
-                    at: self.find(&[&[field(f)]]),
-                    kind,
-                }
-            }
-            SpecError::Rule(r) => self.rule_error(r),
-            SpecError::Shape {
-                variable,
-                term,
-                error,
-            } => {
-                let at = self.term(&variable, &term);
-                LoadError::Shape {
-                    at,
-                    variable,
-                    term,
-                    error,
-                }
-            }
-            other => LoadError::Spec {
-                at: self.start(),
-                error: other,
-            },
-        }
-    }
-
-    fn term(&self, variable: &str, term: &str) -> Location {
-        let p = |s: &str| [field(s), key(variable), field("terms"), key(term)];
-        let (i, o) = (p("inputs"), p("outputs"));
-        match self.locator().find(&i).or_else(|| self.locator().find(&o)) {
-            Some(e) => self.at(e.value),
-            None => self.variable(variable, "terms"),
-        }
-    }
-
-    /// The file form, checked for duplicates, with shapes and rules built.
-    fn convert(&self, file: EngineIn) -> Result<EngineSpec, LoadError> {
-        self.check_names(&file)?;
-        let mut inputs = Vec::with_capacity(file.inputs.0.len());
-        for (name, v) in file.inputs.0 {
-            let terms = self.terms(&name, v.terms)?;
-            inputs.push(InputVariable {
-                name,
-                range: v.range,
-                out_of_range: v.out_of_range,
-                terms,
-            });
-        }
-        let mut outputs = Vec::with_capacity(file.outputs.0.len());
-        for (name, v) in file.outputs.0 {
-            let terms = self.terms(&name, v.terms)?;
-            self.check_sampling(&name, v.sampling, terms.len())?;
-            outputs.push(OutputVariable {
-                name,
-                range: v.range,
-                aggregation: v.aggregation,
-                defuzzifier: v.defuzzifier.0,
-                sampling: v.sampling,
-                fallback: v.fallback,
-                terms,
-            });
-        }
-        let mut rules = Vec::with_capacity(file.rules.len());
-        for (i, text) in file.rules.iter().enumerate() {
-            rules.push(parse_rule(text, i).map_err(|e| self.rule_error(e))?);
-        }
-        Ok(EngineSpec {
-            name: file.name,
-            inputs,
-            outputs,
-            rules: RuleBase {
-                conjunction: file.conjunction,
-                disjunction: file.disjunction,
-                implication: file.implication,
-                rules,
-            },
+/// The format of `path`, by its extension (case-insensitive).
+fn format_of(path: &Path) -> Result<&'static Format, LoadError> {
+    let extension = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_lowercase())
+        .unwrap_or_default();
+    FORMATS
+        .iter()
+        .find(|f| f.extensions.contains(&extension.as_str()))
+        .ok_or_else(|| LoadError::UnknownFormat {
+            path: path.to_path_buf(),
+            extension,
+            known: Names(
+                FORMATS
+                    .iter()
+                    .flat_map(|f| f.extensions.iter().map(|e| (*e).to_string()))
+                    .collect::<Vec<_>>(),
+            ),
         })
-    }
-
-    fn terms(&self, variable: &str, terms: Ordered<RawShape>) -> Result<Vec<Term>, LoadError> {
-        terms
-            .0
-            .into_iter()
-            .map(|(name, raw)| match raw.build() {
-                Ok(shape) => Ok(Term::new(name, shape)),
-                Err(error) => Err(LoadError::Shape {
-                    at: self.term(variable, &name),
-                    variable: variable.to_string(),
-                    term: name,
-                    error,
-                }),
-            })
-            .collect()
-    }
-
-    fn check_sampling(
-        &self,
-        variable: &str,
-        sampling: Sampling,
-        terms: usize,
-    ) -> Result<(), LoadError> {
-        let min = Sampling::min_points(sampling.placement);
-        let max = MAX_POINTS.min(MAX_SAMPLES / terms.max(1));
-        if (min..=max).contains(&sampling.points) {
-            return Ok(());
-        }
-        Err(LoadError::Sampling {
-            at: self.variable(variable, "sampling"),
-            variable: variable.to_string(),
-            points: sampling.points,
-            min,
-            max,
-        })
-    }
-
-    /// Variables (inputs and outputs together) and the terms of each have unique names.
-    fn check_names(&self, file: &EngineIn) -> Result<(), LoadError> {
-        let inputs = file.inputs.0.iter().map(|(n, _)| ("inputs", n.as_str()));
-        let outputs = file.outputs.0.iter().map(|(n, _)| ("outputs", n.as_str()));
-        let mut seen: HashMap<&str, &str> = HashMap::new();
-        for (section, name) in inputs.chain(outputs) {
-            if let Some(first_section) = seen.insert(name, section) {
-                let mut places = self.locator().all(&[field(first_section), key(name)]);
-                if first_section != section {
-                    places.truncate(1);
-                    places.extend(self.locator().find(&[field(section), key(name)]));
-                }
-                return Err(self.duplicate(&places, "a variable".to_string(), name));
-            }
-        }
-        let inputs = file.inputs.0.iter().map(|(n, v)| ("inputs", n, &v.terms));
-        let outputs = file.outputs.0.iter().map(|(n, v)| ("outputs", n, &v.terms));
-        for (section, variable, terms) in inputs.chain(outputs) {
-            let mut seen = HashMap::new();
-            for (term, _) in &terms.0 {
-                if seen.insert(term.as_str(), ()).is_some() {
-                    let path = [field(section), key(variable), field("terms"), key(term)];
-                    let places = self.locator().all(&path);
-                    return Err(self.duplicate(
-                        &places,
-                        std::format!("a term of `{variable}`"),
-                        term,
-                    ));
-                }
-            }
-        }
-        Ok(())
-    }
-
-    fn duplicate(&self, places: &[&locate::Entry], kind: String, name: &str) -> LoadError {
-        let at = |i: usize| {
-            places
-                .get(i)
-                .map_or_else(|| self.start(), |e| self.at(e.key))
-        };
-        LoadError::DuplicateName {
-            at: at(1),
-            first: at(0),
-            kind,
-            name: name.to_string(),
-        }
-    }
 }
 
-/// Whether `pos` is on or past the last character that is not whitespace (`ron` reports
-/// a truncated file there).
-fn at_end(pos: Pos, src: &str) -> bool {
-    let end = end_of(src);
-    pos >= end || (pos.line == end.line && pos.col + 1 == end.col)
-}
-
-/// The position just past the last character that is not whitespace.
-fn end_of(src: &str) -> Pos {
-    let text = src.trim_end();
-    let line = 1 + text.matches('\n').count();
-    let col = 1 + text.rsplit('\n').next().map_or(0, |l| l.chars().count());
-    Pos { line, col }
-}
-
-/// `ron` capitalises its messages; ours are lowercase (they follow a `line:col:` prefix).
-fn lowercase_first(s: &str) -> String {
-    let mut c = s.chars();
-    match c.next() {
-        Some(f) => f.to_lowercase().chain(c).collect(),
-        None => String::new(),
-    }
-}
-
-/// `ron`'s default recursion limit, which [`options`] keeps.
-const RECURSION_LIMIT: usize = 128;
-
-/// What a file calls the enum that `ron` names by its Rust type.
-fn kind_name(outer: Option<&str>) -> &'static str {
-    match outer {
-        Some("Shape") => "shape",
-        Some("TNormKind") => "T-norm",
-        Some("SNormKind") => "S-norm",
-        Some("DefuzzifierKind") => "defuzzifier",
-        Some("BisectorMode") => "bisector mode",
-        Some("Integration") => "integration",
-        Some("Placement") => "placement",
-        Some("OutOfRange") => "out-of-range policy",
-        Some("Fallback") => "fallback",
-        _ => "name",
-    }
-}
-
-/// Parses, validates and compiles a file's text.
-fn load_str(src: &str, path: Option<&Path>) -> Result<Engine, LoadError> {
-    let source = Source::new(src, path);
-    let file: EngineIn = options().from_str(src).map_err(|e| source.ron_error(e))?;
-    let spec = source.convert(file)?;
-    Engine::from_spec(spec).map_err(|e| source.spec_error(e))
+/// Reads, validates and compiles a text in `format`.
+fn load_str(format: &Format, src: &str, path: Option<&Path>) -> Result<Engine, LoadError> {
+    let spec = (format.read)(src, path)?;
+    Engine::from_spec(spec).map_err(|e| (format.locate)(src, path, e))
 }
 
 fn load_path(path: &Path) -> Result<Engine, LoadError> {
+    let format = format_of(path)?;
     let bytes = std::fs::read(path).map_err(|source| LoadError::Read {
         path: path.to_path_buf(),
         source,
     })?;
     match core::str::from_utf8(&bytes) {
-        Ok(src) => load_str(src, Some(path)),
+        Ok(src) => load_str(format, src, Some(path)),
         Err(e) => {
             let valid = bytes
                 .get(..e.valid_up_to())
@@ -503,30 +123,8 @@ fn load_path(path: &Path) -> Result<Engine, LoadError> {
     }
 }
 
-fn write_string(spec: &EngineSpec) -> Result<String, LoadError> {
-    if let Some(v) = spec
-        .outputs
-        .iter()
-        .find(|v| matches!(v.defuzzifier, DefuzzifierKind::Custom(_)))
-    {
-        return Err(LoadError::NotSerializable {
-            variable: v.name.clone(),
-        });
-    }
-    let body = options()
-        .to_string_pretty(&EngineOut::new(spec), pretty())
-        .map_err(|e| LoadError::Serialize {
-            message: e.to_string(),
-        })?;
-    let mut s = String::with_capacity(body.len() + 8);
-    s.push_str("Engine");
-    s.push_str(&body);
-    s.push('\n');
-    Ok(s)
-}
-
 fn write_path(spec: &EngineSpec, path: &Path) -> Result<(), LoadError> {
-    let s = write_string(spec)?;
+    let s = (format_of(path)?.write)(spec)?;
     std::fs::write(path, s).map_err(|source| LoadError::Write {
         path: path.to_path_buf(),
         source,
@@ -555,7 +153,7 @@ impl Engine {
     /// # Ok(()) }
     /// ```
     pub fn from_ron_str(src: &str) -> Result<Engine, LoadError> {
-        load_str(src, None)
+        load_str(&ron::RON, src, None)
     }
 
     /// Loads an engine from a RON file; errors name the file.
@@ -602,7 +200,7 @@ impl Engine {
     /// # Ok(()) }
     /// ```
     pub fn to_ron_string(&self) -> Result<String, LoadError> {
-        write_string(self.spec())
+        (ron::RON.write)(self.spec())
     }
 
     /// Writes the engine to a RON file (see [`Engine::to_ron_string`]).
@@ -651,7 +249,7 @@ impl EngineSpec {
     /// # Ok(()) }
     /// ```
     pub fn from_ron_str(src: &str) -> Result<EngineSpec, LoadError> {
-        load_str(src, None).map(|e| e.spec().clone())
+        load_str(&ron::RON, src, None).map(|e| e.spec().clone())
     }
 
     /// Loads and validates a specification from a RON file.
@@ -690,7 +288,7 @@ impl EngineSpec {
     /// # Ok(()) }
     /// ```
     pub fn to_ron_string(&self) -> Result<String, LoadError> {
-        write_string(self)
+        (ron::RON.write)(self)
     }
 
     /// Writes the specification to a RON file (see [`EngineSpec::to_ron_string`]).
@@ -718,12 +316,41 @@ impl EngineSpec {
 
 #[cfg(test)]
 mod tests {
-    use super::locate::display_path;
     use super::*;
 
     #[test]
-    fn display_path_reads_well() {
-        let p = [field("inputs"), key("e"), field("terms"), Seg::Index(2)];
-        assert_eq!(display_path(&p), r#"inputs["e"].terms[2]"#);
+    fn formats_are_found_by_extension() {
+        for p in ["a.ron", "dir/b.RON", "c.Ron"] {
+            assert_eq!(
+                format_of(Path::new(p)).map(|f| f.extensions).ok(),
+                Some(&["ron"][..])
+            );
+        }
+        let mut extensions: Vec<&str> = FORMATS
+            .iter()
+            .flat_map(|f| f.extensions.iter().copied())
+            .collect();
+        let n = extensions.len();
+        extensions.sort_unstable();
+        extensions.dedup();
+        assert_eq!(extensions.len(), n, "an extension registered twice");
+    }
+
+    #[test]
+    fn an_unknown_extension_names_the_known_ones() {
+        for (p, ext) in [("rules.fiz", "fiz"), ("rules", "")] {
+            let e = Engine::load(p).unwrap_err();
+            let LoadError::UnknownFormat {
+                extension, known, ..
+            } = &e
+            else {
+                unreachable!("{p}: {e:?}")
+            };
+            assert_eq!(extension, ext);
+            assert_eq!(known.0, ["ron"]);
+            assert!(e.to_string().contains("known: `ron`"), "{e}");
+            let saved = EngineSpec::default().save(std::env::temp_dir().join(p));
+            assert!(matches!(saved, Err(LoadError::UnknownFormat { .. })));
+        }
     }
 }

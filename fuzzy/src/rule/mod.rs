@@ -30,6 +30,7 @@
 //! # Ok(()) }
 //! ```
 
+mod error;
 mod hedge;
 mod parse;
 
@@ -41,10 +42,10 @@ use core::str::FromStr;
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+pub use error::RuleError;
 pub use hedge::Hedge;
 pub(crate) use parse::{is_valid_name, parse_rule};
 
-use crate::RuleError;
 use crate::norm::{SNormKind, TNormKind};
 
 /// The rules of an engine and the operators that combine them.

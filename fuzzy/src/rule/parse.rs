@@ -5,8 +5,8 @@ use alloc::format;
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
 
+use super::RuleError;
 use super::{Antecedent, Consequent, Hedge, Proposition, Rule, Span};
-use crate::RuleError;
 
 /// Deepest parenthesis nesting accepted, so that hostile text cannot exhaust the stack.
 pub(crate) const MAX_DEPTH: usize = 64;

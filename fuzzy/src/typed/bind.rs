@@ -7,7 +7,7 @@ use core::fmt;
 use core::marker::PhantomData;
 
 use super::VariableSet;
-use crate::error::{Names, Suggestion, suggest};
+use crate::suggest::{Names, Suggestion, suggest};
 use crate::{Engine, EvalError, Scratch};
 
 /// Rust types that do not match an engine: the first mismatch found, checking inputs, then

@@ -1,0 +1,154 @@
+//! [`SpecError`] (a specification that cannot be built) and [`EvalError`] (an evaluation
+//! that cannot produce a crisp output).
+
+use alloc::string::String;
+use alloc::sync::Arc;
+
+use crate::rule::RuleError;
+use crate::term::ShapeError;
+
+/// An engine specification that cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SpecError {
+    /// A universe that is not finite with `min < max`.
+    #[error("variable `{variable}`: universe must be finite with min < max (got [{min}, {max}])")]
+    Universe {
+        /// The variable.
+        variable: String,
+        /// Lower bound as given.
+        min: f64,
+        /// Upper bound as given.
+        max: f64,
+    },
+    /// Two items of one kind share a name.
+    #[error("duplicate {kind} name `{name}`")]
+    Duplicate {
+        /// `input variable`, `output variable`, `term of x`, …
+        kind: String,
+        /// The repeated name.
+        name: String,
+    },
+    /// A variable without terms.
+    #[error("variable `{variable}` has no terms")]
+    NoTerms {
+        /// The variable.
+        variable: String,
+    },
+    /// An output grid with too few or too many points.
+    #[error("output `{variable}`: sampling needs {min} to {max} points (got {points})")]
+    Sampling {
+        /// The output variable.
+        variable: String,
+        /// Points requested.
+        points: usize,
+        /// Minimum allowed for the placement.
+        min: usize,
+        /// Maximum allowed.
+        max: usize,
+    },
+    /// A name that rule text cannot hold.
+    #[error(
+        "{kind} name `{name}` must be letters, digits and `_`, not start with a digit, and not be a rule keyword"
+    )]
+    Name {
+        /// `variable`, `term of x`.
+        kind: String,
+        /// The name.
+        name: String,
+    },
+    /// Outputs whose sampled tables would be larger than an engine accepts (counted over all
+    /// outputs up to and including this one).
+    #[error(
+        "output `{variable}`: {points} points × {terms} terms brings the engine over its limit of {max} samples"
+    )]
+    TooLarge {
+        /// The output variable.
+        variable: String,
+        /// Points requested.
+        points: usize,
+        /// Terms of the output.
+        terms: usize,
+        /// Most samples (points × terms) an output may have.
+        max: usize,
+    },
+    /// A fallback value that is not a finite number.
+    #[error("output `{variable}`: fallback value must be finite (got {value})")]
+    Fallback {
+        /// The output variable.
+        variable: String,
+        /// The value given.
+        value: f64,
+    },
+    /// The engine has no input or no output variable.
+    #[error("an engine needs at least one {kind} variable")]
+    Empty {
+        /// `input` or `output`.
+        kind: &'static str,
+    },
+    /// A term's shape is invalid.
+    #[error("variable `{variable}`, term `{term}`: {error}")]
+    Shape {
+        /// The variable.
+        variable: String,
+        /// The term.
+        term: String,
+        /// What is wrong with its parameters.
+        error: ShapeError,
+    },
+    /// A rule is invalid.
+    #[error(transparent)]
+    Rule(#[from] RuleError),
+}
+
+/// An evaluation that cannot produce a crisp output.
+///
+/// Variable names are shared with the engine (`Arc<str>`), so that even a failing evaluation
+/// allocates nothing: a controller whose sensor reads NaN every period stays allocation-free.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum EvalError {
+    /// The number of inputs or outputs given does not match the engine.
+    #[error("expected {expected} {kind} values, got {got}")]
+    Arity {
+        /// `input` or `output`.
+        kind: &'static str,
+        /// What the engine has.
+        expected: usize,
+        /// What was passed.
+        got: usize,
+    },
+    /// An input is NaN.
+    #[error("input `{variable}` is NaN")]
+    NotANumber {
+        /// The input variable.
+        variable: Arc<str>,
+    },
+    /// An input outside its universe whose policy is [`OutOfRange::Reject`](crate::OutOfRange::Reject).
+    #[error("input `{variable}` = {value} is outside its universe [{min}, {max}]")]
+    OutOfRange {
+        /// The input variable.
+        variable: Arc<str>,
+        /// The value given.
+        value: f64,
+        /// Universe lower bound.
+        min: f64,
+        /// Universe upper bound.
+        max: f64,
+    },
+    /// No rule fired for an output whose fallback is [`Fallback::Error`](crate::Fallback::Error)
+    /// (or [`Fallback::Hold`](crate::Fallback::Hold) before any value was produced).
+    #[error("no rule fired for output `{variable}`")]
+    NoRuleFired {
+        /// The output variable.
+        variable: Arc<str>,
+    },
+    /// A custom defuzzifier returned a value that is not finite.
+    #[error("output `{variable}`: defuzzifier returned {value}")]
+    NotFinite {
+        /// The output variable.
+        variable: Arc<str>,
+        /// What it returned.
+        value: f64,
+    },
+}

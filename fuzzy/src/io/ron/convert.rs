@@ -1,0 +1,139 @@
+//! The file form to an [`EngineSpec`]: names checked for duplicates, shapes built through
+//! their constructors, rules parsed, each failure placed in the file.
+
+use std::collections::HashMap;
+use std::string::ToString;
+use std::vec::Vec;
+
+use super::file::{EngineIn, Ordered};
+use super::locate::{field, key};
+use super::shape::RawShape;
+use super::source::Source;
+use crate::defuzz::Sampling;
+// The engine's own limits (points per output; points × terms over all outputs), checked
+// here first so that the error points at the `sampling` field.
+use crate::engine::{MAX_POINTS, MAX_SAMPLES};
+use crate::io::LoadError;
+use crate::rule::{RuleBase, parse_rule};
+use crate::term::Term;
+use crate::{EngineSpec, InputVariable, OutputVariable, SpecError};
+
+impl Source<'_> {
+    /// The file form, checked for duplicates, with shapes and rules built.
+    pub(super) fn convert(&self, file: EngineIn) -> Result<EngineSpec, LoadError> {
+        self.check_names(&file)?;
+        let mut inputs = Vec::with_capacity(file.inputs.0.len());
+        for (name, v) in file.inputs.0 {
+            let terms = self.terms(&name, v.terms)?;
+            inputs.push(InputVariable {
+                name,
+                range: v.range,
+                out_of_range: v.out_of_range,
+                terms,
+            });
+        }
+        let mut outputs = Vec::with_capacity(file.outputs.0.len());
+        for (name, v) in file.outputs.0 {
+            let terms = self.terms(&name, v.terms)?;
+            self.check_sampling(&name, v.sampling, terms.len())?;
+            outputs.push(OutputVariable {
+                name,
+                range: v.range,
+                aggregation: v.aggregation,
+                defuzzifier: v.defuzzifier.0,
+                sampling: v.sampling,
+                fallback: v.fallback,
+                terms,
+            });
+        }
+        let mut rules = Vec::with_capacity(file.rules.len());
+        for (i, text) in file.rules.iter().enumerate() {
+            rules.push(parse_rule(text, i).map_err(|e| self.rule_error(e))?);
+        }
+        Ok(EngineSpec {
+            name: file.name,
+            inputs,
+            outputs,
+            rules: RuleBase {
+                conjunction: file.conjunction,
+                disjunction: file.disjunction,
+                implication: file.implication,
+                rules,
+            },
+        })
+    }
+
+    fn terms(&self, variable: &str, terms: Ordered<RawShape>) -> Result<Vec<Term>, LoadError> {
+        terms
+            .0
+            .into_iter()
+            .map(|(name, raw)| match raw.build() {
+                Ok(shape) => Ok(Term::new(name, shape)),
+                Err(error) => Err(LoadError::Spec {
+                    at: self.term(variable, &name),
+                    error: SpecError::Shape {
+                        variable: variable.to_string(),
+                        term: name,
+                        error,
+                    },
+                }),
+            })
+            .collect()
+    }
+
+    fn check_sampling(
+        &self,
+        variable: &str,
+        sampling: Sampling,
+        terms: usize,
+    ) -> Result<(), LoadError> {
+        let min = Sampling::min_points(sampling.placement);
+        let max = MAX_POINTS.min(MAX_SAMPLES / terms.max(1));
+        if (min..=max).contains(&sampling.points) {
+            return Ok(());
+        }
+        Err(LoadError::Spec {
+            at: self.variable(variable, "sampling"),
+            error: SpecError::Sampling {
+                variable: variable.to_string(),
+                points: sampling.points,
+                min,
+                max,
+            },
+        })
+    }
+
+    /// Variables (inputs and outputs together) and the terms of each have unique names.
+    fn check_names(&self, file: &EngineIn) -> Result<(), LoadError> {
+        let inputs = file.inputs.0.iter().map(|(n, _)| ("inputs", n.as_str()));
+        let outputs = file.outputs.0.iter().map(|(n, _)| ("outputs", n.as_str()));
+        let mut seen: HashMap<&str, &str> = HashMap::new();
+        for (section, name) in inputs.chain(outputs) {
+            if let Some(first_section) = seen.insert(name, section) {
+                let mut places = self.locator().all(&[field(first_section), key(name)]);
+                if first_section != section {
+                    places.truncate(1);
+                    places.extend(self.locator().find(&[field(section), key(name)]));
+                }
+                return Err(self.duplicate(&places, "a variable".to_string(), name));
+            }
+        }
+        let inputs = file.inputs.0.iter().map(|(n, v)| ("inputs", n, &v.terms));
+        let outputs = file.outputs.0.iter().map(|(n, v)| ("outputs", n, &v.terms));
+        for (section, variable, terms) in inputs.chain(outputs) {
+            let mut seen = HashMap::new();
+            for (term, _) in &terms.0 {
+                if seen.insert(term.as_str(), ()).is_some() {
+                    let path = [field(section), key(variable), field("terms"), key(term)];
+                    let places = self.locator().all(&path);
+                    return Err(self.duplicate(
+                        &places,
+                        std::format!("a term of `{variable}`"),
+                        term,
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}

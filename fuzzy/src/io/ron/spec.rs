@@ -1,0 +1,48 @@
+//! Spec errors placed in the RON text: a [`SpecError`] from compiling what was read, turned
+//! into a [`LoadError`] at the field, variable, term or rule at fault.
+
+use super::locate::field;
+use super::source::Source;
+use crate::io::LoadError;
+use crate::{RuleError, SpecError};
+
+impl Source<'_> {
+    pub(super) fn rule_error(&self, error: RuleError) -> LoadError {
+        let (rule, column) = match &error {
+            RuleError::Syntax { rule, column, .. }
+            | RuleError::UnknownVariable { rule, column, .. }
+            | RuleError::UnknownTerm { rule, column, .. }
+            | RuleError::WrongRole { rule, column, .. }
+            | RuleError::Weight { rule, column, .. } => (*rule, *column),
+            RuleError::NoConsequent { rule } | RuleError::TooDeep { rule, .. } => (*rule, 1),
+        };
+        LoadError::Rule {
+            at: self.rule(rule, column),
+            error,
+        }
+    }
+    /// `error` at the field, variable, term or rule it names (the file start for the rest).
+    pub(super) fn spec_error(&self, error: SpecError) -> LoadError {
+        let error = match error {
+            SpecError::Rule(r) => return self.rule_error(r),
+            other => other,
+        };
+        let at = match &error {
+            SpecError::Universe { variable, .. } => self.variable(variable, "range"),
+            SpecError::NoTerms { variable } => self.variable(variable, "terms"),
+            SpecError::Sampling { variable, .. } => self.variable(variable, "sampling"),
+            SpecError::Fallback { variable, .. } => self.variable(variable, "fallback"),
+            SpecError::Empty { kind } => {
+                let f = if *kind == "input" {
+                    "inputs"
+                } else {
+                    "outputs"
+                };
+                self.find(&[&[field(f)]])
+            }
+            SpecError::Shape { variable, term, .. } => self.term(variable, term),
+            _ => self.start(),
+        };
+        LoadError::Spec { at, error }
+    }
+}
