@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, positive};
+use super::shape::{Compat, Foreign};
 
 /// A generalized bell: flat near `center`, with sides whose steepness `slope` sets.
 ///
@@ -89,6 +90,12 @@ impl Bell {
         let u = ((x - self.center) / self.width).abs();
         1.0 / (1.0 + crate::math::powf(u, 2.0 * self.slope))
     }
+}
+
+impl Compat for Bell {
+    const MATLAB: &'static [Foreign] = &[Foreign::new("gbellmf", &["width", "slope", "center"])];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Bell", &["center", "width", "slope"])];
+    const EXAMPLE: &'static [f64] = &[0.5, 0.2, 2.0];
 }
 
 #[cfg(test)]

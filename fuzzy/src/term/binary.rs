@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::finite;
+use super::shape::{Compat, Foreign};
 
 /// A crisp edge: 1 from `start` (inclusive) towards `direction`, 0 on the other side.
 ///
@@ -94,6 +95,12 @@ impl Binary {
         };
         if inside { 1.0 } else { 0.0 }
     }
+}
+
+impl Compat for Binary {
+    const MATLAB: &'static [Foreign] = &[];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Binary", &["start", "direction"])];
+    const EXAMPLE: &'static [f64] = &[0.5, 1.0];
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, span};
+use super::shape::{Compat, Foreign};
 
 /// A concave edge: a hyperbola that reaches ½ at `inflection` and 1 at `end`.
 ///
@@ -108,6 +109,12 @@ impl Concave {
             (i - e) / ((i - e) + (x - e))
         }
     }
+}
+
+impl Compat for Concave {
+    const MATLAB: &'static [Foreign] = &[];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Concave", &["inflection", "end"])];
+    const EXAMPLE: &'static [f64] = &[0.5, 0.75];
 }
 
 #[cfg(test)]

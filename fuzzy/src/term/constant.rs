@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::unit;
+use super::shape::{Compat, Foreign};
 
 /// The same degree everywhere.
 ///
@@ -52,6 +53,12 @@ impl Constant {
     fn unit(&self, _x: f64) -> f64 {
         self.value
     }
+}
+
+impl Compat for Constant {
+    const MATLAB: &'static [Foreign] = &[];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Constant", &["value"])];
+    const EXAMPLE: &'static [f64] = &[0.5];
 }
 
 #[cfg(test)]

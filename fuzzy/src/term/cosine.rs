@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, positive};
+use super::shape::{Compat, Foreign};
 
 /// A raised cosine: one period of a cosine, centred on `center`, over `width`.
 ///
@@ -84,6 +85,12 @@ impl Cosine {
             0.5 * (1.0 + crate::math::cos(2.0 * PI * d / self.width))
         }
     }
+}
+
+impl Compat for Cosine {
+    const MATLAB: &'static [Foreign] = &[];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Cosine", &["center", "width"])];
+    const EXAMPLE: &'static [f64] = &[0.5, 0.5];
 }
 
 #[cfg(test)]

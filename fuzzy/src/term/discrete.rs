@@ -5,6 +5,7 @@ use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
+use super::shape::{Compat, Foreign, Positional};
 
 /// A piecewise-linear shape through (x, y) points, constant beyond the first and last.
 ///
@@ -109,6 +110,42 @@ impl Discrete {
             _ => yn,
         }
     }
+}
+
+/// Positionally, `points` is flattened: `x0, y0, x1, y1, …`, and an odd count ends with the
+/// height (fuzzylite's `Discrete` reads its parameters the same way).
+impl Positional for Discrete {
+    const NAME: &'static str = "Discrete";
+    const FIELDS: &'static [&'static str] = &["points", "height"];
+
+    fn from_params(params: &[f64]) -> Result<Self, ShapeError> {
+        let (coords, height) = match params.split_last() {
+            Some((h, rest)) if params.len() % 2 == 1 => (rest, *h),
+            _ => (params, 1.0),
+        };
+        let points: Vec<(f64, f64)> = coords
+            .chunks_exact(2)
+            .filter_map(|c| match *c {
+                [x, y] => Some((x, y)),
+                _ => None,
+            })
+            .collect();
+        Self::new(points)?.with_height(height)
+    }
+
+    fn params(&self) -> Vec<f64> {
+        let mut v: Vec<f64> = self.points.iter().flat_map(|&(x, y)| [x, y]).collect();
+        if self.height != 1.0 {
+            v.push(self.height);
+        }
+        v
+    }
+}
+
+impl Compat for Discrete {
+    const MATLAB: &'static [Foreign] = &[];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Discrete", &["points"])];
+    const EXAMPLE: &'static [f64] = &[0.0, 0.0, 0.5, 1.0, 1.0, 0.0];
 }
 
 #[cfg(test)]

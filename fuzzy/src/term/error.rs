@@ -114,6 +114,17 @@ pub enum ShapeError {
         /// Its value.
         value: f64,
     },
+    /// A positional parameter list ([`ShapeInfo::build`](super::ShapeInfo::build)) of the
+    /// wrong length.
+    #[error("{shape}: takes {expected} parameters, then optionally the height (got {got})")]
+    Arity {
+        /// The shape, as spelled in files.
+        shape: &'static str,
+        /// Parameters without the height.
+        expected: usize,
+        /// Values given.
+        got: usize,
+    },
     /// A [`Discrete`](super::Discrete) shape without points.
     #[error("Discrete: `points` must hold at least one (x, y) point (got none)")]
     NoPoints,

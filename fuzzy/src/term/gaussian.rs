@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, positive};
+use super::shape::{Compat, Foreign};
 
 /// exp(−(d/σ)²/2), the Gaussian of a distance `d` from the mean.
 ///
@@ -80,6 +81,12 @@ impl Gaussian {
     fn unit(&self, x: f64) -> f64 {
         tail(x - self.mean, self.sd)
     }
+}
+
+impl Compat for Gaussian {
+    const MATLAB: &'static [Foreign] = &[Foreign::new("gaussmf", &["sd", "mean"])];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Gaussian", &["mean", "sd"])];
+    const EXAMPLE: &'static [f64] = &[0.5, 0.1];
 }
 
 #[cfg(test)]

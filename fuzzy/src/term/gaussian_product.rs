@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::gaussian::tail;
+use super::shape::{Compat, Foreign};
 
 /// A two-sided Gaussian: 1 between the means, with a Gaussian tail on each side.
 ///
@@ -154,6 +155,18 @@ fn side(
             value: sd,
         })
     }
+}
+
+impl Compat for GaussianProduct {
+    const MATLAB: &'static [Foreign] = &[Foreign::new(
+        "gauss2mf",
+        &["sd_a", "mean_a", "sd_b", "mean_b"],
+    )];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new(
+        "GaussianProduct",
+        &["mean_a", "sd_a", "mean_b", "sd_b"],
+    )];
+    const EXAMPLE: &'static [f64] = &[0.25, 0.1, 0.75, 0.2];
 }
 
 #[cfg(test)]

@@ -58,8 +58,44 @@ use serde::{Deserialize, Serialize};
 /// optional with default 1) with the `TryFrom` that validates through `new`, `with_height`,
 /// `height`, and `MembershipFunction` (NaN in, NaN out; height times the unit shape, which
 /// each shape provides as a private `fn unit(&self, x: f64) -> f64` for non-NaN `x`).
+///
+/// For a shape whose parameters are all `f64` it also writes the registry's
+/// [`Positional`](shape::Positional) impl: the file name, the field names (which are the
+/// struct's, in constructor order) and the positional constructor. Other shapes
+/// (`Discrete`) write that impl by hand.
 macro_rules! shape_common {
+    ($shape:ident, $name:literal, $raw:ident { $($field:ident : f64),+ $(,)? }) => {
+        shape_common!(@common $shape, $name, $raw { $($field: f64),+ });
+
+        impl crate::term::shape::Positional for $shape {
+            const NAME: &'static str = $name;
+            const FIELDS: &'static [&'static str] = &[$(stringify!($field),)+ "height"];
+
+            fn from_params(p: &[f64]) -> Result<Self, crate::term::ShapeError> {
+                match *p {
+                    [$($field),+] => Self::new($($field),+),
+                    [$($field,)+ height] => Self::new($($field),+)?.with_height(height),
+                    _ => Err(crate::term::ShapeError::Arity {
+                        shape: $name,
+                        expected: <Self as crate::term::shape::Positional>::FIELDS.len() - 1,
+                        got: p.len(),
+                    }),
+                }
+            }
+
+            fn params(&self) -> alloc::vec::Vec<f64> {
+                let mut v = alloc::vec![$(self.$field),+];
+                if self.height != 1.0 {
+                    v.push(self.height);
+                }
+                v
+            }
+        }
+    };
     ($shape:ident, $name:literal, $raw:ident { $($field:ident : $ty:ty),+ $(,)? }) => {
+        shape_common!(@common $shape, $name, $raw { $($field: $ty),+ });
+    };
+    (@common $shape:ident, $name:literal, $raw:ident { $($field:ident : $ty:ty),+ }) => {
         #[derive(serde::Deserialize)]
         #[serde(rename = $name, deny_unknown_fields)]
         struct $raw {
@@ -142,7 +178,7 @@ pub use pi_shape::PiShape;
 pub use ramp::Ramp;
 pub use rectangle::Rectangle;
 pub use s_shape::{SShape, ZShape};
-pub use shape::Shape;
+pub use shape::{Foreign, Shape, ShapeInfo};
 pub use sigmoid::{Sigmoid, SigmoidDifference, SigmoidProduct};
 pub use spike::Spike;
 pub use trapezoid::Trapezoid;

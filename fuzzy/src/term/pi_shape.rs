@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use super::ShapeError;
 use super::error::{finite, le, lt, span};
 use super::s_shape::{s_curve, z_curve};
+use super::shape::{Compat, Foreign};
 
 /// A π-shaped spline: an S-edge up from `bottom_left` to `top_left`, 1 up to `top_right`,
 /// and a Z-edge down to `bottom_right`.
@@ -116,6 +117,18 @@ impl PiShape {
     fn unit(&self, x: f64) -> f64 {
         s_curve(x, self.bottom_left, self.top_left) * z_curve(x, self.top_right, self.bottom_right)
     }
+}
+
+impl Compat for PiShape {
+    const MATLAB: &'static [Foreign] = &[Foreign::new(
+        "pimf",
+        &["bottom_left", "top_left", "top_right", "bottom_right"],
+    )];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new(
+        "PiShape",
+        &["bottom_left", "top_left", "top_right", "bottom_right"],
+    )];
+    const EXAMPLE: &'static [f64] = &[0.0, 0.25, 0.75, 1.0];
 }
 
 #[cfg(test)]

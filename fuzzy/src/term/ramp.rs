@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, span};
+use super::shape::{Compat, Foreign};
 
 /// A linear edge: 0 at `start`, 1 at `end`, constant beyond them; rising if
 /// `start < end`, falling if `start > end`.
@@ -108,6 +109,15 @@ impl Ramp {
             (start - x) / (start - end)
         }
     }
+}
+
+impl Compat for Ramp {
+    const MATLAB: &'static [Foreign] = &[
+        Foreign::new("linsmf", &["start", "end"]),
+        Foreign::new("linzmf", &["end", "start"]),
+    ];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Ramp", &["start", "end"])];
+    const EXAMPLE: &'static [f64] = &[0.25, 0.75];
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, lt};
+use super::shape::{Compat, Foreign};
 
 /// A rectangle: 1 on \[`start`, `end`\], 0 elsewhere.
 ///
@@ -79,6 +80,12 @@ impl Rectangle {
             0.0
         }
     }
+}
+
+impl Compat for Rectangle {
+    const MATLAB: &'static [Foreign] = &[];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Rectangle", &["start", "end"])];
+    const EXAMPLE: &'static [f64] = &[0.25, 0.75];
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, lt, span};
+use super::shape::{Compat, Foreign};
 
 /// The S-spline from 0 at `a` to 1 at `b`, for a < b and x not NaN.
 ///
@@ -193,6 +194,18 @@ impl ZShape {
     fn unit(&self, x: f64) -> f64 {
         z_curve(x, self.start, self.end)
     }
+}
+
+impl Compat for SShape {
+    const MATLAB: &'static [Foreign] = &[Foreign::new("smf", &["start", "end"])];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("SShape", &["start", "end"])];
+    const EXAMPLE: &'static [f64] = &[0.25, 0.75];
+}
+
+impl Compat for ZShape {
+    const MATLAB: &'static [Foreign] = &[Foreign::new("zmf", &["start", "end"])];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("ZShape", &["start", "end"])];
+    const EXAMPLE: &'static [f64] = &[0.25, 0.75];
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, non_zero};
+use super::shape::{Compat, Foreign};
 
 /// The logistic function 1 / (1 + exp(−z)); 0 at z = −∞, 1 at z = +∞, never NaN for
 /// non-NaN z.
@@ -281,6 +282,36 @@ impl SigmoidProduct {
     fn unit(&self, x: f64) -> f64 {
         logistic(self.rising * (x - self.left)) * logistic(self.falling * (x - self.right))
     }
+}
+
+impl Compat for Sigmoid {
+    const MATLAB: &'static [Foreign] = &[Foreign::new("sigmf", &["slope", "inflection"])];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Sigmoid", &["inflection", "slope"])];
+    const EXAMPLE: &'static [f64] = &[0.5, 10.0];
+}
+
+impl Compat for SigmoidDifference {
+    const MATLAB: &'static [Foreign] = &[Foreign::new(
+        "dsigmf",
+        &["rising", "left", "falling", "right"],
+    )];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new(
+        "SigmoidDifference",
+        &["left", "rising", "falling", "right"],
+    )];
+    const EXAMPLE: &'static [f64] = &[0.25, 20.0, 20.0, 0.75];
+}
+
+impl Compat for SigmoidProduct {
+    const MATLAB: &'static [Foreign] = &[Foreign::new(
+        "psigmf",
+        &["rising", "left", "falling", "right"],
+    )];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new(
+        "SigmoidProduct",
+        &["left", "rising", "falling", "right"],
+    )];
+    const EXAMPLE: &'static [f64] = &[0.25, 20.0, -20.0, 0.75];
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, positive};
+use super::shape::{Compat, Foreign};
 
 /// A spike: a sharp exponential peak at `center`.
 ///
@@ -74,6 +75,12 @@ impl Spike {
         // 10·d first, then / w: 10 / w could overflow to inf for a tiny w, and inf · 0 is NaN.
         crate::math::exp(-(10.0 * (x - self.center) / self.width).abs())
     }
+}
+
+impl Compat for Spike {
+    const MATLAB: &'static [Foreign] = &[];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Spike", &["center", "width"])];
+    const EXAMPLE: &'static [f64] = &[0.5, 0.2];
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, le, lt, span};
+use super::shape::{Compat, Foreign};
 
 /// A trapezoid: 0 at `a`, rising linearly to 1 at `b`, 1 up to `c`, falling to 0 at `d`.
 ///
@@ -113,6 +114,12 @@ impl Trapezoid {
             (d - x) / (d - c)
         }
     }
+}
+
+impl Compat for Trapezoid {
+    const MATLAB: &'static [Foreign] = &[Foreign::new("trapmf", &["a", "b", "c", "d"])];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Trapezoid", &["a", "b", "c", "d"])];
+    const EXAMPLE: &'static [f64] = &[0.0, 0.25, 0.75, 1.0];
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, le, lt, span};
+use super::shape::{Compat, Foreign};
 
 /// A triangle: 0 at `a`, rising linearly to 1 at `b`, falling linearly to 0 at `c`.
 ///
@@ -103,6 +104,12 @@ impl Triangle {
             (c - x) / (c - b)
         }
     }
+}
+
+impl Compat for Triangle {
+    const MATLAB: &'static [Foreign] = &[Foreign::new("trimf", &["a", "b", "c"])];
+    const FUZZYLITE: &'static [Foreign] = &[Foreign::new("Triangle", &["a", "b", "c"])];
+    const EXAMPLE: &'static [f64] = &[0.0, 0.5, 1.0];
 }
 
 #[cfg(test)]
