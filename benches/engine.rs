@@ -23,7 +23,7 @@ fn engines() -> Result<Vec<(String, Engine)>, fuzzy::Error> {
         ("matlab_101", Profile::Matlab),
         ("fuzzylite_100", Profile::Fuzzylite),
     ] {
-        let (sampling, d) = profile.setup(Method::Bisector);
+        let (sampling, d) = profile.sampling_and_defuzzifier(Method::Bisector);
         v.push((name.to_string(), paper::builder(sampling, d)?.build()?));
     }
     for points in [1001, 10001] {

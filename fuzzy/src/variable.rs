@@ -99,15 +99,13 @@ pub enum Fallback {
 /// assert_eq!(e.terms().len(), 2);
 /// # Ok(()) }
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct InputVariable {
     /// The name used in rules.
     pub name: String,
     /// The universe of discourse.
     pub range: Universe,
     /// Policy for values outside `range`.
-    #[serde(default)]
     pub out_of_range: OutOfRange,
     /// The terms, in order.
     pub terms: Vec<Term>,
@@ -162,24 +160,19 @@ impl InputVariable {
 /// assert_eq!(u.fallback, Fallback::Value(0.0));
 /// # Ok(()) }
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct OutputVariable {
     /// The name used in rules.
     pub name: String,
     /// The universe of discourse (also the defuzzification interval).
     pub range: Universe,
     /// How the activated terms combine into one fuzzy set.
-    #[serde(default)]
     pub aggregation: SNormKind,
     /// How the fuzzy set becomes a crisp value.
-    #[serde(default)]
     pub defuzzifier: DefuzzifierKind,
     /// The grid the fuzzy set is sampled on.
-    #[serde(default)]
     pub sampling: Sampling,
     /// What happens when no rule fires.
-    #[serde(default)]
     pub fallback: Fallback,
     /// The terms, in order.
     pub terms: Vec<Term>,

@@ -2,7 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Defuzzifier, Grid, Integration, paired_moments};
+use super::kind::Registered;
+use super::{Defuzzifier, Grid, Integration, Profile, paired_moments};
 use crate::math::sqrt;
 
 /// Which definition of the bisector a [`Bisector`] follows.
@@ -369,6 +370,18 @@ fn fuzzylite_walk<const REV: bool>(s: &[f64], lo: f64, hi: f64) -> f64 {
         }
     }
     (area_l * x_r + area_r * x_l) / (area_l + area_r)
+}
+
+impl Registered for Bisector {
+    const NAME: &'static str = "Bisector";
+
+    fn for_profile(profile: Profile) -> Self {
+        match profile {
+            Profile::Matlab => Bisector::matlab(),
+            Profile::Fuzzylite => Bisector::fuzzylite(),
+            Profile::Default => Bisector::default(),
+        }
+    }
 }
 
 #[cfg(test)]

@@ -2,7 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Defuzzifier, Grid, Integration, paired_moments};
+use super::kind::Registered;
+use super::{Defuzzifier, Grid, Integration, Profile, paired_moments};
 
 /// Centroid: x* = ∫x·μ(x)dx / ∫μ(x)dx.
 ///
@@ -130,6 +131,18 @@ impl Defuzzifier for Centroid {
         }
         let k = num / den;
         k.is_finite().then(|| grid.position(m, k))
+    }
+}
+
+impl Registered for Centroid {
+    const NAME: &'static str = "Centroid";
+
+    fn for_profile(profile: Profile) -> Self {
+        match profile {
+            Profile::Matlab => Centroid::matlab(),
+            Profile::Fuzzylite => Centroid::fuzzylite(),
+            Profile::Default => Centroid::default(),
+        }
     }
 }
 

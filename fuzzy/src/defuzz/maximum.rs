@@ -1,6 +1,7 @@
 //! Maximum-based defuzzifiers: mean, smallest and largest of maximum.
 
-use super::{Defuzzifier, Grid};
+use super::kind::Registered;
+use super::{Defuzzifier, Grid, Profile};
 
 /// The largest sample, in eight independent lanes (a single chain is latency-bound).
 /// `if v > m` rather than `f64::max`: it compiles to a plain `maxpd` (and lets the loop
@@ -131,6 +132,21 @@ impl Defuzzifier for LargestOfMaximum {
         s.iter().rposition(|v| *v == top).map(|i| grid.x(i))
     }
 }
+
+/// The maximum methods are the same in every profile.
+macro_rules! same_in_every_profile {
+    ($($t:ident),+) => {$(
+        impl Registered for $t {
+            const NAME: &'static str = stringify!($t);
+
+            fn for_profile(_: Profile) -> Self {
+                $t
+            }
+        }
+    )+};
+}
+
+same_in_every_profile!(MeanOfMaximum, SmallestOfMaximum, LargestOfMaximum);
 
 #[cfg(test)]
 mod tests {

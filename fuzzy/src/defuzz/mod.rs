@@ -46,18 +46,21 @@
 mod bisector;
 mod centroid;
 mod grid;
+mod kind;
 mod maximum;
+mod profile;
 
 use alloc::boxed::Box;
 use alloc::sync::Arc;
-use core::fmt;
 
 use serde::{Deserialize, Serialize};
 
 pub use bisector::{Bisector, BisectorMode};
 pub use centroid::Centroid;
 pub use grid::{Grid, GridError, Placement, Sampling};
+pub use kind::{CustomDefuzzifier, DefuzzifierKind, Method};
 pub use maximum::{LargestOfMaximum, MeanOfMaximum, SmallestOfMaximum};
+pub use profile::Profile;
 
 /// Turns a sampled output set into a crisp value.
 ///
@@ -141,244 +144,6 @@ pub enum Integration {
     Sum,
 }
 
-/// The defuzzifier of an output variable, as stored in an engine and written in files.
-///
-/// Serialised externally tagged: RON `Centroid((integration: Linear))` (or
-/// `Centroid(integration: Linear)` with `unwrap_variant_newtypes`; missing fields take their
-/// defaults, so `Centroid(())` is the default centroid), `Bisector((mode: Matlab))`,
-/// `MeanOfMaximum`, `SmallestOfMaximum`, `LargestOfMaximum`. `Custom` is not serialisable
-/// (serialising it is an error; files cannot name it).
-///
-/// The default is [`Centroid::default`].
-///
-/// # Examples
-///
-/// ```
-/// use fuzzy::defuzz::{Bisector, Defuzzifier, DefuzzifierKind, Grid, Sampling};
-/// # fn main() -> Result<(), fuzzy::defuzz::GridError> {
-/// let grid = Grid::new(-1.0, 1.0, Sampling::new(5, Default::default()))?;
-/// let kind: DefuzzifierKind = Bisector::matlab().into();
-/// assert_eq!(kind.defuzzify(&grid, &[0.0, 1.0, 0.5, 1.0, 0.0]), Some(0.0));
-/// assert_eq!(DefuzzifierKind::LargestOfMaximum.defuzzify(&grid, &[0.0, 1.0, 0.5, 1.0, 0.0]), Some(0.5));
-/// # Ok(())
-/// # }
-/// ```
-#[derive(Clone, Serialize, Deserialize)]
-#[non_exhaustive]
-pub enum DefuzzifierKind {
-    /// See [`Centroid`].
-    Centroid(Centroid),
-    /// See [`Bisector`].
-    Bisector(Bisector),
-    /// See [`MeanOfMaximum`].
-    MeanOfMaximum,
-    /// See [`SmallestOfMaximum`].
-    SmallestOfMaximum,
-    /// See [`LargestOfMaximum`].
-    LargestOfMaximum,
-    /// A user implementation, shared; compared by pointer identity.
-    #[serde(skip)]
-    Custom(Arc<dyn Defuzzifier + Send + Sync>),
-}
-
-impl Default for DefuzzifierKind {
-    fn default() -> Self {
-        DefuzzifierKind::Centroid(Centroid::default())
-    }
-}
-
-impl fmt::Debug for DefuzzifierKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            DefuzzifierKind::Centroid(c) => f.debug_tuple("Centroid").field(c).finish(),
-            DefuzzifierKind::Bisector(b) => f.debug_tuple("Bisector").field(b).finish(),
-            DefuzzifierKind::MeanOfMaximum => f.write_str("MeanOfMaximum"),
-            DefuzzifierKind::SmallestOfMaximum => f.write_str("SmallestOfMaximum"),
-            DefuzzifierKind::LargestOfMaximum => f.write_str("LargestOfMaximum"),
-            DefuzzifierKind::Custom(d) => f
-                .debug_tuple("Custom")
-                .field(&Arc::as_ptr(d).cast::<()>())
-                .finish(),
-        }
-    }
-}
-
-impl PartialEq for DefuzzifierKind {
-    fn eq(&self, other: &Self) -> bool {
-        use DefuzzifierKind as K;
-        match (self, other) {
-            (K::Centroid(a), K::Centroid(b)) => a == b,
-            (K::Bisector(a), K::Bisector(b)) => a == b,
-            (K::MeanOfMaximum, K::MeanOfMaximum)
-            | (K::SmallestOfMaximum, K::SmallestOfMaximum)
-            | (K::LargestOfMaximum, K::LargestOfMaximum) => true,
-            (K::Custom(a), K::Custom(b)) => Arc::ptr_eq(a, b),
-            _ => false,
-        }
-    }
-}
-
-impl Defuzzifier for DefuzzifierKind {
-    #[inline]
-    fn defuzzify(&self, grid: &Grid, samples: &[f64]) -> Option<f64> {
-        match self {
-            DefuzzifierKind::Centroid(c) => c.defuzzify(grid, samples),
-            DefuzzifierKind::Bisector(b) => b.defuzzify(grid, samples),
-            DefuzzifierKind::MeanOfMaximum => MeanOfMaximum.defuzzify(grid, samples),
-            DefuzzifierKind::SmallestOfMaximum => SmallestOfMaximum.defuzzify(grid, samples),
-            DefuzzifierKind::LargestOfMaximum => LargestOfMaximum.defuzzify(grid, samples),
-            DefuzzifierKind::Custom(d) => d.defuzzify(grid, samples),
-        }
-    }
-}
-
-impl From<Centroid> for DefuzzifierKind {
-    fn from(c: Centroid) -> Self {
-        DefuzzifierKind::Centroid(c)
-    }
-}
-impl From<Bisector> for DefuzzifierKind {
-    fn from(b: Bisector) -> Self {
-        DefuzzifierKind::Bisector(b)
-    }
-}
-impl From<MeanOfMaximum> for DefuzzifierKind {
-    fn from(_: MeanOfMaximum) -> Self {
-        DefuzzifierKind::MeanOfMaximum
-    }
-}
-impl From<SmallestOfMaximum> for DefuzzifierKind {
-    fn from(_: SmallestOfMaximum) -> Self {
-        DefuzzifierKind::SmallestOfMaximum
-    }
-}
-impl From<LargestOfMaximum> for DefuzzifierKind {
-    fn from(_: LargestOfMaximum) -> Self {
-        DefuzzifierKind::LargestOfMaximum
-    }
-}
-impl From<Arc<dyn Defuzzifier + Send + Sync>> for DefuzzifierKind {
-    fn from(d: Arc<dyn Defuzzifier + Send + Sync>) -> Self {
-        DefuzzifierKind::Custom(d)
-    }
-}
-
-/// A defuzzification method, independent of the tool whose arithmetic it follows
-/// (see [`Profile::setup`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[non_exhaustive]
-pub enum Method {
-    /// Centre of area.
-    Centroid,
-    /// Mean area ("the line cutting the graph into half").
-    Bisector,
-    /// Mean of maximum.
-    MeanOfMaximum,
-    /// Smallest of maximum.
-    SmallestOfMaximum,
-    /// Largest of maximum.
-    LargestOfMaximum,
-}
-
-/// Compatibility profiles: the grid and defuzzifier that reproduce a tool.
-///
-/// | profile | sampling | centroid | bisector |
-/// |---|---|---|---|
-/// | `Default` | 1001 points, both ends | `Linear` | continuous, `Linear` |
-/// | `Matlab` | 101 points, both ends (`evalfis` `NumSamplePoints`) | `Sum` (`defuzz` `'centroid'`) | `Matlab` (`defuzz` `'bisector'`) |
-/// | `Fuzzylite` | 100 midpoints (fuzzylite 6 default resolution) | `Sum` (midpoint rule) | `Fuzzylite` |
-///
-/// The maximum methods are the same in all profiles. Known differences that remain:
-/// fuzzylite's `MeanOfMaximum` averages the smallest and largest maximiser (ours averages all
-/// of them, as MATLAB's `'mom'`; they agree when the maximisers are contiguous and evenly
-/// spread), and MATLAB's `'som'`/`'lom'` compare maximisers by absolute value (ours, like
-/// fuzzylite's, by value; they agree when all maximisers have the same sign).
-///
-/// # Examples
-///
-/// ```
-/// use fuzzy::defuzz::{Bisector, DefuzzifierKind, Method, Profile, Sampling};
-///
-/// let (sampling, kind) = Profile::Matlab.setup(Method::Bisector);
-/// assert_eq!(sampling, Sampling::matlab());
-/// assert_eq!(kind, DefuzzifierKind::Bisector(Bisector::matlab()));
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[non_exhaustive]
-pub enum Profile {
-    /// Accuracy first: 1001 points and the continuous methods.
-    #[default]
-    Default,
-    /// MATLAB Fuzzy Logic Toolbox (`evalfis`, `defuzz`).
-    Matlab,
-    /// fuzzylite 6.
-    Fuzzylite,
-}
-
-impl Profile {
-    /// The output sampling of this profile.
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use fuzzy::defuzz::{Profile, Sampling};
-    ///
-    /// assert_eq!(Profile::Fuzzylite.sampling(), Sampling::fuzzylite());
-    /// ```
-    #[must_use]
-    pub fn sampling(self) -> Sampling {
-        match self {
-            Profile::Default => Sampling::default(),
-            Profile::Matlab => Sampling::matlab(),
-            Profile::Fuzzylite => Sampling::fuzzylite(),
-        }
-    }
-
-    /// The defuzzifier implementing `method` the way this profile's tool does.
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use fuzzy::defuzz::{Centroid, DefuzzifierKind, Method, Profile};
-    ///
-    /// assert_eq!(Profile::Default.defuzzifier(Method::Centroid), Centroid::default().into());
-    /// assert_eq!(Profile::Matlab.defuzzifier(Method::MeanOfMaximum), DefuzzifierKind::MeanOfMaximum);
-    /// ```
-    #[must_use]
-    pub fn defuzzifier(self, method: Method) -> DefuzzifierKind {
-        match method {
-            Method::Centroid => DefuzzifierKind::Centroid(match self {
-                Profile::Default => Centroid::default(),
-                Profile::Matlab => Centroid::matlab(),
-                Profile::Fuzzylite => Centroid::fuzzylite(),
-            }),
-            Method::Bisector => DefuzzifierKind::Bisector(match self {
-                Profile::Default => Bisector::default(),
-                Profile::Matlab => Bisector::matlab(),
-                Profile::Fuzzylite => Bisector::fuzzylite(),
-            }),
-            Method::MeanOfMaximum => DefuzzifierKind::MeanOfMaximum,
-            Method::SmallestOfMaximum => DefuzzifierKind::SmallestOfMaximum,
-            Method::LargestOfMaximum => DefuzzifierKind::LargestOfMaximum,
-        }
-    }
-
-    /// Both: `(self.sampling(), self.defuzzifier(method))`.
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use fuzzy::defuzz::{Centroid, Method, Profile, Sampling};
-    ///
-    /// let (s, d) = Profile::Fuzzylite.setup(Method::Centroid);
-    /// assert_eq!((s, d), (Sampling::fuzzylite(), Centroid::fuzzylite().into()));
-    /// ```
-    #[must_use]
-    pub fn setup(self, method: Method) -> (Sampling, DefuzzifierKind) {
-        (self.sampling(), self.defuzzifier(method))
-    }
-}
-
 /// Mirror-paired sums of `s` (length m): `(Σ s_i, Σ k_i·s_i)` with k_i = 2i − (m − 1).
 ///
 /// Sample i is added together with its mirror m − 1 − i, and the pair sums go into four
@@ -453,51 +218,5 @@ mod tests {
             assert_eq!(rt.to_bits(), t.to_bits());
             assert_eq!(rmo, -mo);
         }
-    }
-
-    #[test]
-    fn kind_equality_and_debug() {
-        let a: Arc<dyn Defuzzifier + Send + Sync> = Arc::new(MeanOfMaximum);
-        let k1 = DefuzzifierKind::Custom(a.clone());
-        let k2 = DefuzzifierKind::Custom(a);
-        let k3 = DefuzzifierKind::Custom(Arc::new(MeanOfMaximum));
-        assert_eq!(k1, k2);
-        assert_ne!(k1, k3);
-        assert_ne!(k1, DefuzzifierKind::MeanOfMaximum);
-        assert!(alloc::format!("{k1:?}").starts_with("Custom("));
-        assert_eq!(
-            alloc::format!("{:?}", DefuzzifierKind::default()),
-            "Centroid(Centroid { integration: Linear })"
-        );
-    }
-
-    #[test]
-    fn kind_serde_shapes() {
-        let k: DefuzzifierKind = ron::from_str("Bisector((mode: Matlab))").unwrap();
-        assert_eq!(
-            k,
-            Bisector::new(Integration::Linear, BisectorMode::Matlab).into()
-        );
-        let k: DefuzzifierKind = ron::from_str("Centroid(())").unwrap();
-        assert_eq!(k, DefuzzifierKind::default());
-        let k: DefuzzifierKind = ron::from_str("SmallestOfMaximum").unwrap();
-        assert_eq!(k, DefuzzifierKind::SmallestOfMaximum);
-        let s = ron::to_string(&DefuzzifierKind::from(Centroid::matlab())).unwrap();
-        assert_eq!(s, "Centroid((integration:Sum))");
-        assert!(ron::from_str::<DefuzzifierKind>("Custom(())").is_err());
-        assert!(ron::to_string(&DefuzzifierKind::Custom(Arc::new(MeanOfMaximum))).is_err());
-    }
-
-    #[test]
-    fn profiles() {
-        for p in [Profile::Default, Profile::Matlab, Profile::Fuzzylite] {
-            let (s, d) = p.setup(Method::MeanOfMaximum);
-            assert_eq!(s, p.sampling());
-            assert_eq!(d, DefuzzifierKind::MeanOfMaximum);
-        }
-        assert_eq!(
-            Profile::Fuzzylite.defuzzifier(Method::Bisector),
-            Bisector::fuzzylite().into()
-        );
     }
 }

@@ -24,8 +24,6 @@ use alloc::sync::Arc;
 use alloc::vec::Vec;
 use core::ops::Range;
 
-use serde::{Deserialize, Serialize};
-
 use crate::Error;
 use crate::defuzz::{DefuzzifierKind, Grid};
 use crate::norm::{SNormKind, TNormKind};
@@ -41,11 +39,13 @@ pub use eval::Scratch;
 ///
 /// This is what builders and files produce and what is saved back; [`Engine::from_spec`]
 /// validates it and resolves every name.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+///
+/// It has no serde impl of its own: its one serialised form is the file form, read and
+/// written by [`EngineSpec::load`], [`EngineSpec::save`] and
+/// [`EngineSpec::to_ron_string`] (feature `std`), so text written is always text that loads.
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct EngineSpec {
     /// A name for messages and files.
-    #[serde(default)]
     pub name: String,
     /// Input variables, in the order `evaluate` takes their values.
     pub inputs: Vec<InputVariable>,

@@ -52,18 +52,14 @@ use crate::norm::{SNormKind, TNormKind};
 ///
 /// Defaults (MATLAB's and fuzzylite's usual Mamdani set): conjunction [`TNormKind::Minimum`],
 /// disjunction [`SNormKind::Maximum`], implication [`TNormKind::Minimum`].
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct RuleBase {
     /// The T-norm for `and`.
-    #[serde(default)]
     pub conjunction: TNormKind,
     /// The S-norm for `or`.
-    #[serde(default)]
     pub disjunction: SNormKind,
     /// The T-norm that cuts (Minimum) or scales (AlgebraicProduct) each consequent term by
     /// the rule strength.
-    #[serde(default)]
     pub implication: TNormKind,
     /// The rules, in order.
     pub rules: Vec<Rule>,

@@ -40,7 +40,7 @@ impl Source<'_> {
                 name,
                 range: v.range,
                 aggregation: v.aggregation,
-                defuzzifier: v.defuzzifier.0,
+                defuzzifier: v.defuzzifier,
                 sampling: v.sampling,
                 fallback: v.fallback,
                 terms,

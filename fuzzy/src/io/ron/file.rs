@@ -6,12 +6,12 @@ use core::marker::PhantomData;
 use std::string::{String, ToString};
 use std::vec::Vec;
 
-use serde::de::{self, EnumAccess, MapAccess, VariantAccess, Visitor};
+use serde::de::{MapAccess, Visitor};
 use serde::ser::SerializeMap;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use super::shape::RawShape;
-use crate::defuzz::{Bisector, Centroid, DefuzzifierKind, Sampling};
+use crate::defuzz::{DefuzzifierKind, Sampling};
 use crate::norm::{SNormKind, TNormKind};
 use crate::term::{Shape, Term};
 use crate::variable::{Fallback, OutOfRange, Universe};
@@ -90,108 +90,12 @@ pub(crate) struct OutputIn {
     #[serde(default)]
     pub(crate) aggregation: SNormKind,
     #[serde(default)]
-    pub(crate) defuzzifier: Defuzz,
+    pub(crate) defuzzifier: DefuzzifierKind,
     #[serde(default)]
     pub(crate) sampling: Sampling,
     #[serde(default)]
     pub(crate) fallback: Fallback,
     pub(crate) terms: Ordered<RawShape>,
-}
-
-/// A defuzzifier in a file: `Bisector`, `Bisector()` or `Bisector(mode: Matlab)`; the
-/// parenthesised fields are optional.
-#[derive(Debug, Default)]
-pub(crate) struct Defuzz(pub(crate) DefuzzifierKind);
-
-const DEFUZZIFIERS: &[&str] = &[
-    "Centroid",
-    "Bisector",
-    "MeanOfMaximum",
-    "SmallestOfMaximum",
-    "LargestOfMaximum",
-];
-
-/// No fields: what `MeanOfMaximum()` holds.
-#[derive(Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-struct NoFields {}
-
-/// Reads a newtype variant whose parentheses may be left out (then its default).
-fn optional_fields<'de, V, T>(variant: V) -> Result<T, V::Error>
-where
-    V: VariantAccess<'de>,
-    T: Deserialize<'de> + Default,
-{
-    match variant.newtype_variant::<T>() {
-        Ok(v) => Ok(v),
-        // `ron` reports a missing `(` before consuming anything, so the value can end here;
-        // any other error is real.
-        Err(e) if e.to_string() == ron::Error::ExpectedStructLike.to_string() => Ok(T::default()),
-        Err(e) => Err(e),
-    }
-}
-
-impl<'de> Deserialize<'de> for Defuzz {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        struct DefuzzVisitor;
-        impl<'de> Visitor<'de> for DefuzzVisitor {
-            type Value = Defuzz;
-            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                f.write_str("a defuzzifier such as `Centroid` or `Bisector(mode: Matlab)`")
-            }
-            fn visit_enum<A: EnumAccess<'de>>(self, data: A) -> Result<Defuzz, A::Error> {
-                let (super::shape::Ident(name), variant) = data.variant::<super::shape::Ident>()?;
-                let kind = match name.as_str() {
-                    "Centroid" => {
-                        DefuzzifierKind::Centroid(optional_fields::<_, Centroid>(variant)?)
-                    }
-                    "Bisector" => {
-                        DefuzzifierKind::Bisector(optional_fields::<_, Bisector>(variant)?)
-                    }
-                    "MeanOfMaximum" | "SmallestOfMaximum" | "LargestOfMaximum" => {
-                        optional_fields::<_, NoFields>(variant)?;
-                        match name.as_str() {
-                            "MeanOfMaximum" => DefuzzifierKind::MeanOfMaximum,
-                            "SmallestOfMaximum" => DefuzzifierKind::SmallestOfMaximum,
-                            _ => DefuzzifierKind::LargestOfMaximum,
-                        }
-                    }
-                    _ => return Err(de::Error::unknown_variant(&name, DEFUZZIFIERS)),
-                };
-                Ok(Defuzz(kind))
-            }
-        }
-        deserializer.deserialize_enum("DefuzzifierKind", DEFUZZIFIERS, DefuzzVisitor)
-    }
-}
-
-/// Writes a defuzzifier: a bare name when its fields are the defaults.
-struct DefuzzOut<'a>(&'a DefuzzifierKind);
-
-impl Serialize for DefuzzOut<'_> {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        const NAME: &str = "DefuzzifierKind";
-        match self.0 {
-            DefuzzifierKind::Centroid(c) if *c == Centroid::default() => {
-                s.serialize_unit_variant(NAME, 0, "Centroid")
-            }
-            DefuzzifierKind::Centroid(c) => s.serialize_newtype_variant(NAME, 0, "Centroid", c),
-            DefuzzifierKind::Bisector(b) if *b == Bisector::default() => {
-                s.serialize_unit_variant(NAME, 1, "Bisector")
-            }
-            DefuzzifierKind::Bisector(b) => s.serialize_newtype_variant(NAME, 1, "Bisector", b),
-            DefuzzifierKind::MeanOfMaximum => s.serialize_unit_variant(NAME, 2, "MeanOfMaximum"),
-            DefuzzifierKind::SmallestOfMaximum => {
-                s.serialize_unit_variant(NAME, 3, "SmallestOfMaximum")
-            }
-            DefuzzifierKind::LargestOfMaximum => {
-                s.serialize_unit_variant(NAME, 4, "LargestOfMaximum")
-            }
-            _ => Err(serde::ser::Error::custom(
-                "a custom defuzzifier cannot be written to a file",
-            )),
-        }
-    }
 }
 
 /// Writes a value on one line, `(min: -1.0, max: 1.0)`, whatever its depth in the file.
@@ -245,7 +149,7 @@ struct OutputOut<'a> {
     #[serde(skip_serializing_if = "is_default")]
     aggregation: SNormKind,
     #[serde(skip_serializing_if = "is_default_defuzz")]
-    defuzzifier: Inline<DefuzzOut<'a>>,
+    defuzzifier: Inline<&'a DefuzzifierKind>,
     #[serde(skip_serializing_if = "is_default_inline")]
     sampling: Inline<Sampling>,
     #[serde(skip_serializing_if = "is_default")]
@@ -253,8 +157,8 @@ struct OutputOut<'a> {
     terms: MapOut<'a, &'a Shape>,
 }
 
-fn is_default_defuzz(d: &Inline<DefuzzOut<'_>>) -> bool {
-    *d.0.0 == DefuzzifierKind::default()
+fn is_default_defuzz(d: &Inline<&DefuzzifierKind>) -> bool {
+    *d.0 == DefuzzifierKind::default()
 }
 
 fn is_default_inline<T: Default + PartialEq>(v: &Inline<T>) -> bool {
@@ -290,7 +194,7 @@ impl<'a> EngineOut<'a> {
                         let out = OutputOut {
                             range: Inline(&v.range),
                             aggregation: v.aggregation,
-                            defuzzifier: Inline(DefuzzOut(&v.defuzzifier)),
+                            defuzzifier: Inline(&v.defuzzifier),
                             sampling: Inline(v.sampling),
                             fallback: v.fallback,
                             terms: terms_out(&v.terms),
