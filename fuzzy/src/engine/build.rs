@@ -5,21 +5,12 @@ use alloc::string::ToString;
 use alloc::vec::Vec;
 
 use super::SpecError;
-use super::{
-    CompiledConsequent, CompiledInput, CompiledOutput, CompiledRule, Engine, EngineSpec, Fold, Op,
-};
+use super::rules::{Rules, compile_rules};
+use super::{CompiledInput, CompiledOutput, Engine, EngineSpec, Fold};
 use crate::defuzz::{Grid, Sampling};
 use crate::norm::{SNormKind, TNormKind};
-use crate::rule::RuleError;
-use crate::rule::{Antecedent, Rule, Span};
-use crate::suggest::{Names, suggest};
-use crate::term::{MembershipFunction, Term};
+use crate::term::{MembershipFunction, Shape, Term};
 use crate::variable::Fallback;
-
-/// Deepest antecedent tree an engine compiles (compilation recurses). Rule text stays far
-/// below it (at most `parse::MAX_PROPOSITIONS` propositions); rules built in code are
-/// checked against it before anything recurses.
-const MAX_RULE_DEPTH: usize = 1024;
 
 /// Most grid points of one output (a step of 2e-6 on `[−1, 1]`); files have the same limit,
 /// so that every engine built in code can be saved and loaded again.
@@ -46,6 +37,41 @@ pub(super) fn compile(spec: EngineSpec) -> Result<Engine, SpecError> {
             .chain(spec.outputs.iter().map(|v| v.name.as_str())),
     )?;
 
+    let (inputs, shapes) = compile_inputs(&spec)?;
+    let Outputs {
+        mut outputs,
+        activations,
+        total_points,
+    } = compile_outputs(&spec)?;
+    let Rules {
+        ops,
+        chains,
+        hedges,
+        rules,
+        consequents,
+        stack_depth,
+    } = compile_rules(&spec, &mut outputs)?;
+    Ok(Engine {
+        conjunction: spec.rules.conjunction,
+        disjunction: spec.rules.disjunction,
+        implication: spec.rules.implication,
+        spec,
+        inputs,
+        outputs,
+        shapes,
+        ops,
+        chains,
+        hedges,
+        rules,
+        consequents,
+        stack_depth,
+        total_points,
+        activations,
+    })
+}
+
+/// Each input's universe, policy and range of term shapes; all input shapes concatenated.
+fn compile_inputs(spec: &EngineSpec) -> Result<(Vec<CompiledInput>, Vec<Shape>), SpecError> {
     let mut inputs = Vec::with_capacity(spec.inputs.len());
     let mut shapes = Vec::new();
     for v in &spec.inputs {
@@ -60,10 +86,22 @@ pub(super) fn compile(spec: EngineSpec) -> Result<Engine, SpecError> {
         });
     }
 
+    Ok((inputs, shapes))
+}
+
+/// The compiled outputs and the sizes of their shares of a [`Scratch`](super::Scratch).
+struct Outputs {
+    outputs: Vec<CompiledOutput>,
+    activations: usize,
+    total_points: usize,
+}
+
+/// Each output's grid, its terms sampled on it (with per-block bounds), and its fold.
+fn compile_outputs(spec: &EngineSpec) -> Result<Outputs, SpecError> {
     let mut outputs = Vec::with_capacity(spec.outputs.len());
     let mut activations = 0;
     let mut total_points = 0;
-    check_table_budget(&spec)?;
+    check_table_budget(spec)?;
     for v in &spec.outputs {
         check_variable(&v.name, v.range.min, v.range.max, &v.terms)?;
         let min = Sampling::min_points(v.sampling.placement);
@@ -127,142 +165,11 @@ pub(super) fn compile(spec: EngineSpec) -> Result<Engine, SpecError> {
         total_points += blocks * BLOCK;
     }
 
-    let mut c = Compiler {
-        spec: &spec,
-        ops: Vec::new(),
-        hedges: Vec::new(),
-        depth: 0,
-        max_depth: 0,
-    };
-    let mut rules = Vec::with_capacity(spec.rules.rules.len());
-    let mut consequents = Vec::new();
-    let mut chains = Vec::new();
-    for (index, rule) in spec.rules.rules.iter().enumerate() {
-        if depth(&rule.antecedent, MAX_RULE_DEPTH) > MAX_RULE_DEPTH {
-            return Err(RuleError::TooDeep {
-                rule: index,
-                max: MAX_RULE_DEPTH,
-            }
-            .into());
-        }
-        let rule = with_spans(rule);
-        let text = rule.to_string();
-        if !(0.0..=1.0).contains(&rule.weight) {
-            return Err(RuleError::Weight {
-                rule: index,
-                text,
-                column: rule.weight_span.0.unwrap_or(0),
-                weight: rule.weight,
-            }
-            .into());
-        }
-        if rule.consequents.is_empty() {
-            return Err(RuleError::NoConsequent { rule: index }.into());
-        }
-        let start = c.ops.len();
-        c.depth = 0;
-        c.antecedent(&rule.antecedent, index, &text, 0)?;
-        let chain = conjunction_chain(&c.ops[start..]).map(|degrees| {
-            let first = chains.len();
-            chains.extend(degrees);
-            first..chains.len()
-        });
-        rules.push(CompiledRule {
-            ops: start..c.ops.len(),
-            chain,
-            weight: rule.weight,
-        });
-        for q in &rule.consequents {
-            let col = q.variable_span.0.unwrap_or(0);
-            let output = match spec.outputs.iter().position(|v| v.name == q.variable) {
-                Some(o) => o,
-                None => {
-                    return Err(c
-                        .unknown_variable(index, &text, col, &q.variable, false)
-                        .into());
-                }
-            };
-            let variable = &spec.outputs[output];
-            let term = find_term(
-                &variable.terms,
-                &variable.name,
-                &q.term,
-                index,
-                &text,
-                q.term_span,
-            )?;
-            let h = c.hedges.len();
-            c.hedges.extend_from_slice(&q.hedges);
-            outputs[output].consequents.push(consequents.len());
-            consequents.push(CompiledConsequent {
-                rule: index,
-                output,
-                term,
-                hedges: h..c.hedges.len(),
-            });
-        }
-    }
-    let (ops, hedges, stack_depth) = (c.ops, c.hedges, c.max_depth);
-    Ok(Engine {
-        conjunction: spec.rules.conjunction,
-        disjunction: spec.rules.disjunction,
-        implication: spec.rules.implication,
-        spec,
-        inputs,
+    Ok(Outputs {
         outputs,
-        shapes,
-        ops,
-        chains,
-        hedges,
-        rules,
-        consequents,
-        stack_depth,
-        total_points,
         activations,
+        total_points,
     })
-}
-
-/// The degree indices of a postfix program `L L And L And …` of unhedged loads (a
-/// left-deep conjunction chain, what the parser builds for `a is X and b is Y and …`).
-fn conjunction_chain(ops: &[Op]) -> Option<Vec<usize>> {
-    let load = |op: &Op| match *op {
-        Op::Load {
-            degree,
-            hedges: (h0, h1),
-        } if h0 == h1 => Some(degree),
-        _ => None,
-    };
-    let mut degrees = alloc::vec![load(ops.first()?)?];
-    for pair in ops.get(1..)?.chunks(2) {
-        match pair {
-            [l, Op::And] => degrees.push(load(l)?),
-            _ => return None,
-        }
-    }
-    Some(degrees)
-}
-
-/// Rules built in code have no columns; parse their displayed text to get some, so that
-/// every error can point at a word.
-fn with_spans(rule: &Rule) -> Rule {
-    // Rule trees built in code may be arbitrarily deep; the caller checks the depth first
-    // (iteratively), so the recursive Display and parse below stay shallow.
-    let has_spans = match &rule.antecedent {
-        Antecedent::Is(p) => p.variable_span.0.is_some(),
-        _ => rule
-            .consequents
-            .first()
-            .is_some_and(|c| c.variable_span.0.is_some()),
-    };
-    if has_spans {
-        return rule.clone();
-    }
-    // Valid names make the displayed text parse back to the same tree; the re-parsed rule
-    // is used only if it does (spans compare equal), so it can never change a rule's meaning.
-    match crate::rule::parse_rule(&rule.to_string(), 0) {
-        Ok(parsed) if parsed == *rule => parsed,
-        _ => rule.clone(),
-    }
 }
 
 /// Points × terms over all outputs within `MAX_SAMPLES`, checked before any table is made.
@@ -285,27 +192,6 @@ fn check_table_budget(spec: &EngineSpec) -> Result<(), SpecError> {
         }
     }
     Ok(())
-}
-
-/// The depth of an antecedent tree, measured without recursion, stopping at `limit + 1`.
-fn depth(a: &Antecedent, limit: usize) -> usize {
-    let mut deepest = 0;
-    let mut stack = alloc::vec![(a, 1usize)];
-    while let Some((node, d)) = stack.pop() {
-        deepest = deepest.max(d);
-        if deepest > limit {
-            break;
-        }
-        match node {
-            Antecedent::Is(_) => {}
-            Antecedent::Not(x) => stack.push((x, d + 1)),
-            Antecedent::And(l, r) | Antecedent::Or(l, r) => {
-                stack.push((l, d + 1));
-                stack.push((r, d + 1));
-            }
-        }
-    }
-    deepest
 }
 
 fn check_unique<'a>(kind: &str, names: impl Iterator<Item = &'a str>) -> Result<(), SpecError> {
@@ -354,145 +240,4 @@ fn check_variable(name: &str, min: f64, max: f64, terms: &[Term]) -> Result<(), 
         });
     }
     check_unique(&format!("term of `{name}`"), terms.iter().map(Term::name))
-}
-
-fn find_term(
-    terms: &[Term],
-    variable: &str,
-    term: &str,
-    rule: usize,
-    text: &str,
-    span: Span,
-) -> Result<usize, RuleError> {
-    terms
-        .iter()
-        .position(|t| t.name() == term)
-        .ok_or_else(|| RuleError::UnknownTerm {
-            rule,
-            text: text.to_string(),
-            column: span.0.unwrap_or(0),
-            variable: variable.to_string(),
-            term: term.to_string(),
-            suggestion: suggest(term, terms.iter().map(Term::name)),
-            known: Names(terms.iter().map(|t| t.name().to_string()).collect()),
-        })
-}
-
-struct Compiler<'a> {
-    spec: &'a EngineSpec,
-    ops: Vec<Op>,
-    hedges: Vec<crate::rule::Hedge>,
-    /// Current and deepest evaluation-stack depth.
-    depth: usize,
-    max_depth: usize,
-}
-
-impl Compiler<'_> {
-    fn push(&mut self, op: Op) {
-        match op {
-            Op::Load { .. } | Op::One => self.depth += 1,
-            Op::And | Op::Or => self.depth -= 1,
-            Op::Not => {}
-        }
-        self.max_depth = self.max_depth.max(self.depth);
-        self.ops.push(op);
-    }
-
-    fn antecedent(
-        &mut self,
-        a: &Antecedent,
-        rule: usize,
-        text: &str,
-        level: usize,
-    ) -> Result<(), SpecError> {
-        if level > MAX_RULE_DEPTH {
-            return Err(RuleError::TooDeep {
-                rule,
-                max: MAX_RULE_DEPTH,
-            }
-            .into());
-        }
-        match a {
-            Antecedent::Is(p) => {
-                let col = p.variable_span.0.unwrap_or(0);
-                let Some(input) = self.spec.inputs.iter().position(|v| v.name == p.variable) else {
-                    return Err(self
-                        .unknown_variable(rule, text, col, &p.variable, true)
-                        .into());
-                };
-                let h = self.hedges.len();
-                self.hedges.extend_from_slice(&p.hedges);
-                let hedges = (h, self.hedges.len());
-                match &p.term {
-                    None => {
-                        // `any` is 1 whatever the hedges.
-                        self.hedges.truncate(h);
-                        self.push(Op::One);
-                    }
-                    Some(term) => {
-                        let v = &self.spec.inputs[input];
-                        let t = find_term(&v.terms, &v.name, term, rule, text, p.term_span)?;
-                        let offset: usize = self.spec.inputs[..input]
-                            .iter()
-                            .map(|v| v.terms.len())
-                            .sum();
-                        self.push(Op::Load {
-                            degree: offset + t,
-                            hedges,
-                        });
-                    }
-                }
-            }
-            Antecedent::And(l, r) | Antecedent::Or(l, r) => {
-                self.antecedent(l, rule, text, level + 1)?;
-                self.antecedent(r, rule, text, level + 1)?;
-                self.push(if matches!(a, Antecedent::And(..)) {
-                    Op::And
-                } else {
-                    Op::Or
-                });
-            }
-            Antecedent::Not(inner) => {
-                self.antecedent(inner, rule, text, level + 1)?;
-                self.push(Op::Not);
-            }
-        }
-        Ok(())
-    }
-
-    fn unknown_variable(
-        &self,
-        rule: usize,
-        text: &str,
-        column: usize,
-        name: &str,
-        want_input: bool,
-    ) -> RuleError {
-        let inputs = || self.spec.inputs.iter().map(|v| v.name.as_str());
-        let outputs = || self.spec.outputs.iter().map(|v| v.name.as_str());
-        let (wanted, other, expected, actual): (Vec<&str>, Vec<&str>, _, _) = if want_input {
-            (inputs().collect(), outputs().collect(), "input", "output")
-        } else {
-            (outputs().collect(), inputs().collect(), "output", "input")
-        };
-        if other.contains(&name) {
-            return RuleError::WrongRole {
-                rule,
-                text: text.to_string(),
-                column,
-                name: name.to_string(),
-                expected,
-                actual,
-            };
-        }
-        RuleError::UnknownVariable {
-            rule,
-            text: text.to_string(),
-            column,
-            kind: expected,
-            name: name.to_string(),
-            suggestion: suggest(name, wanted.iter().copied()),
-            known: Names(wanted.iter().map(|v| (*v).to_string()).collect()),
-        }
-    }
 }

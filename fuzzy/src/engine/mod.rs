@@ -18,6 +18,7 @@
 mod build;
 mod error;
 mod eval;
+mod rules;
 
 use alloc::string::String;
 use alloc::sync::Arc;
@@ -262,7 +263,10 @@ impl Engine {
     }
 
     /// The same engine with rule folding switched off: every output takes the general
-    /// per-consequent path. Only for testing that both paths agree.
+    /// per-consequent path. Only for testing that both paths agree: behind the unstable
+    /// `internal-test-hooks` feature, which only this workspace's own tests and benches
+    /// enable.
+    #[cfg(any(test, feature = "internal-test-hooks"))]
     #[doc(hidden)]
     #[must_use]
     pub fn without_folding(mut self) -> Self {

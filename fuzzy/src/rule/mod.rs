@@ -65,19 +65,18 @@ pub struct RuleBase {
     pub rules: Vec<Rule>,
 }
 
-/// A source column, kept for error messages; two spans always compare equal so that a parsed
-/// rule equals the same rule built in code.
-#[derive(Debug, Clone, Copy, Default)]
+/// A source column (1-based, in characters), kept for error messages; `None` for rules
+/// built in code.
+///
+/// Spans compare by value, but [`Proposition`], [`Consequent`] and [`Rule`] ignore their
+/// spans when compared, so a parsed rule equals the same rule built in code.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct Span(pub Option<usize>);
 
-impl PartialEq for Span {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
 /// `variable is [hedges] term`, or `variable is any` when `term` is `None`.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Equality ignores the spans.
+#[derive(Debug, Clone)]
 pub struct Proposition {
     /// The input variable.
     pub variable: String,
@@ -160,7 +159,9 @@ impl Antecedent {
 }
 
 /// `variable is [hedges] term` on the `then` side.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Equality ignores the spans.
+#[derive(Debug, Clone)]
 pub struct Consequent {
     /// The output variable.
     pub variable: String,
@@ -177,7 +178,8 @@ pub struct Consequent {
 /// A rule: antecedent, one or more consequents, and a weight in `[0, 1]`.
 ///
 /// Displayed as rule text that parses back to an equal rule; serialised as that text.
-#[derive(Debug, Clone, PartialEq)]
+/// Equality ignores the spans.
+#[derive(Debug, Clone)]
 pub struct Rule {
     /// The `if` part.
     pub antecedent: Antecedent,
@@ -297,6 +299,25 @@ impl fmt::Display for Consequent {
     }
 }
 
+impl PartialEq for Proposition {
+    fn eq(&self, other: &Self) -> bool {
+        (&self.variable, &self.hedges, &self.term) == (&other.variable, &other.hedges, &other.term)
+    }
+}
+
+impl PartialEq for Consequent {
+    fn eq(&self, other: &Self) -> bool {
+        (&self.variable, &self.hedges, &self.term) == (&other.variable, &other.hedges, &other.term)
+    }
+}
+
+impl PartialEq for Rule {
+    fn eq(&self, other: &Self) -> bool {
+        (&self.antecedent, &self.consequents, self.weight)
+            == (&other.antecedent, &other.consequents, other.weight)
+    }
+}
+
 impl fmt::Display for Rule {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "if {} then ", self.antecedent)?;
@@ -363,5 +384,20 @@ mod tests {
         );
         assert_eq!(r.to_string(), "if e is very not N then u is somewhat P");
         assert_eq!(Rule::parse(&r.to_string()).unwrap(), r);
+    }
+
+    #[test]
+    fn equality_ignores_spans_only() {
+        let parsed = Rule::parse("if a is X then u is Y with 0.5").unwrap();
+        let built = Rule::parse(&parsed.to_string()).unwrap();
+        assert_eq!(Span(Some(3)), Span(Some(3)));
+        assert_ne!(Span(Some(3)), Span(None));
+        let mut moved = parsed.clone();
+        moved.weight_span = Span(Some(99));
+        assert_eq!(moved, parsed);
+        assert_eq!(built, parsed);
+        let mut other = parsed.clone();
+        other.weight = 0.25;
+        assert_ne!(other, parsed);
     }
 }

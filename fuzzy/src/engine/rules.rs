@@ -1,0 +1,323 @@
+//! Compilation of the rules: each antecedent to a postfix program over the input degrees,
+//! each consequent resolved to its output term, every name checked with a suggestion.
+
+use alloc::string::ToString;
+use alloc::vec::Vec;
+
+use super::SpecError;
+use super::{CompiledConsequent, CompiledOutput, CompiledRule, EngineSpec, Op};
+use crate::rule::{Antecedent, Hedge, Rule, RuleError, Span};
+use crate::suggest::{Names, suggest};
+use crate::term::Term;
+
+/// Deepest antecedent tree an engine compiles (compilation recurses). Rule text stays far
+/// below it (at most `parse::MAX_PROPOSITIONS` propositions); rules built in code are
+/// checked against it before anything recurses.
+const MAX_RULE_DEPTH: usize = 1024;
+
+/// The rules as postfix programs over the input degrees, with their consequents (each
+/// output's consequent list is filled in `outputs`).
+pub(super) struct Rules {
+    pub(super) ops: Vec<Op>,
+    pub(super) chains: Vec<usize>,
+    pub(super) hedges: Vec<Hedge>,
+    pub(super) rules: Vec<CompiledRule>,
+    pub(super) consequents: Vec<CompiledConsequent>,
+    pub(super) stack_depth: usize,
+}
+
+/// Compiles every rule of `spec`, resolving its names; consequents are appended to the
+/// outputs they reach.
+pub(super) fn compile_rules(
+    spec: &EngineSpec,
+    outputs: &mut [CompiledOutput],
+) -> Result<Rules, SpecError> {
+    let mut c = Compiler {
+        spec,
+        ops: Vec::new(),
+        hedges: Vec::new(),
+        depth: 0,
+        max_depth: 0,
+    };
+    let mut rules = Vec::with_capacity(spec.rules.rules.len());
+    let mut consequents = Vec::new();
+    let mut chains = Vec::new();
+    for (index, rule) in spec.rules.rules.iter().enumerate() {
+        if depth(&rule.antecedent, MAX_RULE_DEPTH) > MAX_RULE_DEPTH {
+            return Err(RuleError::TooDeep {
+                rule: index,
+                max: MAX_RULE_DEPTH,
+            }
+            .into());
+        }
+        let rule = with_spans(rule);
+        let text = rule.to_string();
+        if !(0.0..=1.0).contains(&rule.weight) {
+            return Err(RuleError::Weight {
+                rule: index,
+                text,
+                column: rule.weight_span.0.unwrap_or(0),
+                weight: rule.weight,
+            }
+            .into());
+        }
+        if rule.consequents.is_empty() {
+            return Err(RuleError::NoConsequent { rule: index }.into());
+        }
+        let start = c.ops.len();
+        c.depth = 0;
+        c.antecedent(&rule.antecedent, index, &text, 0)?;
+        let chain = conjunction_chain(&c.ops[start..]).map(|degrees| {
+            let first = chains.len();
+            chains.extend(degrees);
+            first..chains.len()
+        });
+        rules.push(CompiledRule {
+            ops: start..c.ops.len(),
+            chain,
+            weight: rule.weight,
+        });
+        for q in &rule.consequents {
+            let col = q.variable_span.0.unwrap_or(0);
+            let output = match spec.outputs.iter().position(|v| v.name == q.variable) {
+                Some(o) => o,
+                None => {
+                    return Err(c
+                        .unknown_variable(index, &text, col, &q.variable, false)
+                        .into());
+                }
+            };
+            let variable = &spec.outputs[output];
+            let term = find_term(
+                &variable.terms,
+                &variable.name,
+                &q.term,
+                index,
+                &text,
+                q.term_span,
+            )?;
+            let h = c.hedges.len();
+            c.hedges.extend_from_slice(&q.hedges);
+            outputs[output].consequents.push(consequents.len());
+            consequents.push(CompiledConsequent {
+                rule: index,
+                output,
+                term,
+                hedges: h..c.hedges.len(),
+            });
+        }
+    }
+    Ok(Rules {
+        ops: c.ops,
+        chains,
+        hedges: c.hedges,
+        rules,
+        consequents,
+        stack_depth: c.max_depth,
+    })
+}
+
+/// The degree indices of a postfix program `L L And L And …` of unhedged loads (a
+/// left-deep conjunction chain, what the parser builds for `a is X and b is Y and …`).
+fn conjunction_chain(ops: &[Op]) -> Option<Vec<usize>> {
+    let load = |op: &Op| match *op {
+        Op::Load {
+            degree,
+            hedges: (h0, h1),
+        } if h0 == h1 => Some(degree),
+        _ => None,
+    };
+    let mut degrees = alloc::vec![load(ops.first()?)?];
+    for pair in ops.get(1..)?.chunks(2) {
+        match pair {
+            [l, Op::And] => degrees.push(load(l)?),
+            _ => return None,
+        }
+    }
+    Some(degrees)
+}
+
+/// Rules built in code have no columns; parse their displayed text to get some, so that
+/// every error can point at a word.
+fn with_spans(rule: &Rule) -> Rule {
+    // Rule trees built in code may be arbitrarily deep; the caller checks the depth first
+    // (iteratively), so the recursive Display and parse below stay shallow.
+    let has_spans = match &rule.antecedent {
+        Antecedent::Is(p) => p.variable_span.0.is_some(),
+        _ => rule
+            .consequents
+            .first()
+            .is_some_and(|c| c.variable_span.0.is_some()),
+    };
+    if has_spans {
+        return rule.clone();
+    }
+    // Valid names make the displayed text parse back to the same tree; the re-parsed rule
+    // is used only if it does (spans compare equal), so it can never change a rule's meaning.
+    match crate::rule::parse_rule(&rule.to_string(), 0) {
+        Ok(parsed) if parsed == *rule => parsed,
+        _ => rule.clone(),
+    }
+}
+
+/// The depth of an antecedent tree, measured without recursion, stopping at `limit + 1`.
+fn depth(a: &Antecedent, limit: usize) -> usize {
+    let mut deepest = 0;
+    let mut stack = alloc::vec![(a, 1usize)];
+    while let Some((node, d)) = stack.pop() {
+        deepest = deepest.max(d);
+        if deepest > limit {
+            break;
+        }
+        match node {
+            Antecedent::Is(_) => {}
+            Antecedent::Not(x) => stack.push((x, d + 1)),
+            Antecedent::And(l, r) | Antecedent::Or(l, r) => {
+                stack.push((l, d + 1));
+                stack.push((r, d + 1));
+            }
+        }
+    }
+    deepest
+}
+
+fn find_term(
+    terms: &[Term],
+    variable: &str,
+    term: &str,
+    rule: usize,
+    text: &str,
+    span: Span,
+) -> Result<usize, RuleError> {
+    terms
+        .iter()
+        .position(|t| t.name() == term)
+        .ok_or_else(|| RuleError::UnknownTerm {
+            rule,
+            text: text.to_string(),
+            column: span.0.unwrap_or(0),
+            variable: variable.to_string(),
+            term: term.to_string(),
+            suggestion: suggest(term, terms.iter().map(Term::name)),
+            known: Names(terms.iter().map(|t| t.name().to_string()).collect()),
+        })
+}
+
+struct Compiler<'a> {
+    spec: &'a EngineSpec,
+    ops: Vec<Op>,
+    hedges: Vec<crate::rule::Hedge>,
+    /// Current and deepest evaluation-stack depth.
+    depth: usize,
+    max_depth: usize,
+}
+
+impl Compiler<'_> {
+    fn push(&mut self, op: Op) {
+        match op {
+            Op::Load { .. } | Op::One => self.depth += 1,
+            Op::And | Op::Or => self.depth -= 1,
+            Op::Not => {}
+        }
+        self.max_depth = self.max_depth.max(self.depth);
+        self.ops.push(op);
+    }
+
+    fn antecedent(
+        &mut self,
+        a: &Antecedent,
+        rule: usize,
+        text: &str,
+        level: usize,
+    ) -> Result<(), SpecError> {
+        if level > MAX_RULE_DEPTH {
+            return Err(RuleError::TooDeep {
+                rule,
+                max: MAX_RULE_DEPTH,
+            }
+            .into());
+        }
+        match a {
+            Antecedent::Is(p) => {
+                let col = p.variable_span.0.unwrap_or(0);
+                let Some(input) = self.spec.inputs.iter().position(|v| v.name == p.variable) else {
+                    return Err(self
+                        .unknown_variable(rule, text, col, &p.variable, true)
+                        .into());
+                };
+                let h = self.hedges.len();
+                self.hedges.extend_from_slice(&p.hedges);
+                let hedges = (h, self.hedges.len());
+                match &p.term {
+                    None => {
+                        // `any` is 1 whatever the hedges.
+                        self.hedges.truncate(h);
+                        self.push(Op::One);
+                    }
+                    Some(term) => {
+                        let v = &self.spec.inputs[input];
+                        let t = find_term(&v.terms, &v.name, term, rule, text, p.term_span)?;
+                        let offset: usize = self.spec.inputs[..input]
+                            .iter()
+                            .map(|v| v.terms.len())
+                            .sum();
+                        self.push(Op::Load {
+                            degree: offset + t,
+                            hedges,
+                        });
+                    }
+                }
+            }
+            Antecedent::And(l, r) | Antecedent::Or(l, r) => {
+                self.antecedent(l, rule, text, level + 1)?;
+                self.antecedent(r, rule, text, level + 1)?;
+                self.push(if matches!(a, Antecedent::And(..)) {
+                    Op::And
+                } else {
+                    Op::Or
+                });
+            }
+            Antecedent::Not(inner) => {
+                self.antecedent(inner, rule, text, level + 1)?;
+                self.push(Op::Not);
+            }
+        }
+        Ok(())
+    }
+
+    fn unknown_variable(
+        &self,
+        rule: usize,
+        text: &str,
+        column: usize,
+        name: &str,
+        want_input: bool,
+    ) -> RuleError {
+        let inputs = || self.spec.inputs.iter().map(|v| v.name.as_str());
+        let outputs = || self.spec.outputs.iter().map(|v| v.name.as_str());
+        let (wanted, other, expected, actual): (Vec<&str>, Vec<&str>, _, _) = if want_input {
+            (inputs().collect(), outputs().collect(), "input", "output")
+        } else {
+            (outputs().collect(), inputs().collect(), "output", "input")
+        };
+        if other.contains(&name) {
+            return RuleError::WrongRole {
+                rule,
+                text: text.to_string(),
+                column,
+                name: name.to_string(),
+                expected,
+                actual,
+            };
+        }
+        RuleError::UnknownVariable {
+            rule,
+            text: text.to_string(),
+            column,
+            kind: expected,
+            name: name.to_string(),
+            suggestion: suggest(name, wanted.iter().copied()),
+            known: Names(wanted.iter().map(|v| (*v).to_string()).collect()),
+        }
+    }
+}
