@@ -11,6 +11,7 @@ where ROW counts data rows from 1 (the header is row 0).
 
 import glob
 import math
+import os
 import sys
 
 
@@ -32,6 +33,8 @@ def main(tol):
     count = 0
     for inputs in sorted(glob.glob("[0-9][0-9]_*.inputs.fld")):
         base = inputs[: -len(".inputs.fld")]
+        if any(os.path.exists(f"{base}.{tool}.none") for tool in ("fuzzylite6", "pyfuzzylite")):
+            continue
         try:
             h6, r6 = read(base + ".fuzzylite6.fld")
             h8, r8 = read(base + ".pyfuzzylite.fld")
