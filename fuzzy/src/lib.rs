@@ -85,27 +85,33 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+mod check;
 mod coverage;
 pub mod defuzz;
 mod engine;
 mod error;
+mod explain;
 #[cfg(feature = "std")]
 mod io;
 mod math;
 pub mod norm;
 pub mod rule;
 mod suggest;
+mod surface;
 pub mod term;
 pub mod typed;
 mod variable;
 
+pub use check::{Check, Finding, NeverFires};
 pub use coverage::{Coverage, Gap};
 pub use engine::{Engine, EngineBuilder, EngineSpec, EvalError, Scratch, SpecError};
 pub use error::Error;
+pub use explain::{Explanation, OutputExplanation, RuleFiring, TermDegree};
 #[cfg(feature = "std")]
 pub use io::{LoadError, Location, Within};
 pub use rule::RuleError;
 pub use suggest::{Names, Suggestion};
+pub use surface::{MAX_SURFACE_POINTS, Surface, SurfaceAxes, SurfaceError};
 pub use term::ShapeError;
 
 // The README's Rust examples run as doctests too, so they cannot rot.

@@ -96,6 +96,33 @@ impl Profile {
     }
 }
 
+impl crate::EngineSpec {
+    /// Gives every output `profile`'s sampling and its implementation of the output's
+    /// defuzzification method (a custom defuzzifier is kept): what `--compat` does in the
+    /// `fuzzy` command-line tool.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use fuzzy::{EngineSpec, OutputVariable};
+    /// use fuzzy::defuzz::{Centroid, Profile, Sampling};
+    ///
+    /// let mut spec = EngineSpec::default();
+    /// spec.outputs.push(OutputVariable::new("y", 0.0, 1.0));
+    /// spec.apply_profile(Profile::Matlab);
+    /// assert_eq!(spec.outputs[0].sampling, Sampling::matlab());
+    /// assert_eq!(spec.outputs[0].defuzzifier, Centroid::matlab().into());
+    /// ```
+    pub fn apply_profile(&mut self, profile: Profile) {
+        for o in &mut self.outputs {
+            o.sampling = profile.sampling();
+            if let Some(m) = o.defuzzifier.method() {
+                o.defuzzifier = profile.defuzzifier(m);
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
