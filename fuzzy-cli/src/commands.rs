@@ -99,7 +99,7 @@ pub fn run(command: Command) -> Result<(), Failure> {
             let spec: &EngineSpec = engine.spec();
             spec.save(&output).map_err(Failure::failed)?;
             eprintln!(
-                "wrote `{}` ({} inputs, {} outputs, {} rules)",
+                "wrote `{}` ({} input(s), {} output(s), {} rule(s))",
                 output.display(),
                 spec.inputs.len(),
                 spec.outputs.len(),

@@ -5,7 +5,7 @@
 //!
 //! # Quick start
 //!
-//! A rule base in a RON file (see `docs/RON_FORMAT.md`), loaded, checked and evaluated:
+//! A rule base in a RON file (see [`format`]), loaded, checked and evaluated:
 //!
 //! ```
 //! use fuzzy::Engine;
@@ -55,6 +55,7 @@
 //! | [`rule`] | rules as an AST and as text (`if e is N and de is PB then u is PS with 0.5`), hedges |
 //! | [`defuzz`] | sampling grids and defuzzifiers: centroid, bisector, mean/smallest/largest of maximum; MATLAB and fuzzylite profiles |
 //! | [`typed`] | typed inputs, outputs and terms (`#[derive(TermSet, VariableSet)]` with the `derive` feature) |
+//! | [`format`] | the RON file format, field by field |
 //! | crate root | [`Engine`], [`EngineSpec`], [`Scratch`], variables, errors, RON files (`std`), [`Coverage`] |
 //!
 //! # Conventions
@@ -114,8 +115,12 @@ pub use suggest::{Names, Suggestion};
 pub use surface::{MAX_SURFACE_POINTS, Surface, SurfaceAxes, SurfaceError};
 pub use term::ShapeError;
 
-// The README's Rust examples run as doctests too, so they cannot rot.
+// The crate README's Rust examples run as doctests too, so they cannot rot.
 #[cfg(all(doctest, feature = "std"))]
-#[doc = include_str!("../../README.md")]
+#[doc = include_str!("../README.md")]
 struct ReadmeDoctests;
+
+/// The RON file format, field by field (the crate's `RON_FORMAT.md`).
+#[doc = include_str!("../RON_FORMAT.md")]
+pub mod format {}
 pub use variable::{Fallback, InputVariable, OutOfRange, OutputVariable, Universe};

@@ -1,5 +1,5 @@
 //! The shipped paper rule base (`examples/paper_pd.ron`) against the builder-made paper
-//! controller of `tests/common/paper.rs`, the complete example of `docs/RON_FORMAT.md`,
+//! controller of `tests/common/paper.rs`, the complete example of `RON_FORMAT.md`,
 //! and the coverage check on both.
 
 // Strategies and helpers unwrap values they built valid: a failure there is a bug in the
@@ -141,14 +141,11 @@ fn coverage_finds_a_missing_rule_region() {
     );
 }
 
-/// The complete example of `docs/RON_FORMAT.md` loads, so the document cannot rot.
+/// The complete example of `RON_FORMAT.md` loads, so the document cannot rot.
 #[test]
 fn format_document_example_loads() {
-    let doc = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../docs/RON_FORMAT.md"
-    ))
-    .unwrap();
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/RON_FORMAT.md")).unwrap();
     let mut blocks = Vec::new();
     let mut current: Option<String> = None;
     for line in doc.lines() {
@@ -168,11 +165,11 @@ fn format_document_example_loads() {
         .collect();
     assert!(
         !complete.is_empty(),
-        "no complete ```ron example in docs/RON_FORMAT.md"
+        "no complete ```ron example in RON_FORMAT.md"
     );
     for b in complete {
         let engine =
-            Engine::from_ron_str(b).unwrap_or_else(|e| panic!("docs/RON_FORMAT.md example: {e}"));
+            Engine::from_ron_str(b).unwrap_or_else(|e| panic!("RON_FORMAT.md example: {e}"));
         assert!(
             engine.coverage(21).is_complete(),
             "the documented example has a gap"

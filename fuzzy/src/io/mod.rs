@@ -132,7 +132,7 @@ fn write_path(spec: &EngineSpec, path: &Path) -> Result<(), LoadError> {
 }
 
 impl Engine {
-    /// Loads an engine from RON text (the format of `docs/RON_FORMAT.md`).
+    /// Loads an engine from RON text (the format of [`format`](crate::format)).
     ///
     /// # Errors
     ///
