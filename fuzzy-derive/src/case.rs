@@ -93,7 +93,8 @@ fn join(ident: &str, case: fn(&str) -> String) -> String {
         .join("_")
 }
 
-/// The keywords of rule text, which cannot be names.
+/// The keywords of rule text, which cannot be names: a copy of `fuzzy::rule::KEYWORDS` (a
+/// proc-macro crate cannot depend on the crate it serves); a test fails if they drift.
 const KEYWORDS: [&str; 12] = [
     "if",
     "then",
@@ -133,6 +134,15 @@ pub(crate) fn invalid_name(name: &str) -> Option<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn keywords_are_fuzzys() {
+        let mut ours = KEYWORDS.to_vec();
+        let mut theirs = fuzzy::rule::KEYWORDS.to_vec();
+        ours.sort_unstable();
+        theirs.sort_unstable();
+        assert_eq!(ours, theirs);
+    }
 
     #[test]
     fn conventions() {

@@ -44,6 +44,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 pub use error::RuleError;
 pub use hedge::Hedge;
+pub use parse::{KEYWORDS, SYNTAX_WORDS};
 pub(crate) use parse::{is_valid_name, parse_rule};
 
 use crate::norm::{SNormKind, TNormKind};

@@ -24,20 +24,37 @@ pub(crate) fn is_valid_name(name: &str) -> bool {
         && !KEYWORDS.contains(&name)
 }
 
-const KEYWORDS: [&str; 12] = [
-    "if",
-    "then",
-    "is",
-    "and",
-    "or",
-    "with",
-    "not",
-    "very",
-    "somewhat",
-    "extremely",
-    "seldom",
-    "any",
-];
+/// The words of the rule grammar itself (the hedge words are the rest of [`KEYWORDS`]).
+pub const SYNTAX_WORDS: [&str; 6] = ["if", "then", "is", "and", "or", "with"];
+
+/// Every reserved word of rule text: [`SYNTAX_WORDS`], then each hedge's
+/// [`word`](Hedge::word) in the order of [`Hedge::ALL`]. None of them can name a variable or
+/// a term. (`fuzzy-derive` keeps a copy, checked against this list by its tests.)
+///
+/// # Examples
+///
+/// ```
+/// use fuzzy::rule::{Hedge, KEYWORDS};
+///
+/// assert!(KEYWORDS.contains(&"then"));
+/// assert!(Hedge::ALL.iter().all(|h| KEYWORDS.contains(&h.word())));
+/// ```
+pub const KEYWORDS: [&str; SYNTAX_WORDS.len() + Hedge::ALL.len()] = keywords();
+
+const fn keywords() -> [&'static str; SYNTAX_WORDS.len() + Hedge::ALL.len()] {
+    let mut out = [""; SYNTAX_WORDS.len() + Hedge::ALL.len()];
+    let mut i = 0;
+    while i < SYNTAX_WORDS.len() {
+        out[i] = SYNTAX_WORDS[i];
+        i += 1;
+    }
+    let mut j = 0;
+    while j < Hedge::ALL.len() {
+        out[SYNTAX_WORDS.len() + j] = Hedge::ALL[j].word();
+        j += 1;
+    }
+    out
+}
 
 #[derive(Debug, Clone, PartialEq)]
 enum Tok<'a> {
