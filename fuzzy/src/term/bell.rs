@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, positive};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// A generalized bell: flat near `center`, with sides whose steepness `slope` sets.
 ///

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::finite;
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// A crisp edge: 1 from `start` (inclusive) towards `direction`, 0 on the other side.
 ///

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, span};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// A concave edge: a hyperbola that reaches ½ at `inflection` and 1 at `end`.
 ///

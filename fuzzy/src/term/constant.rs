@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::unit;
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// The same degree everywhere.
 ///

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, positive};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// A raised cosine: one period of a cosine, centred on `center`, over `width`.
 ///

@@ -5,7 +5,7 @@ use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
-use super::shape::{Compat, Foreign, Positional};
+use super::registry::{Compat, Foreign, Positional};
 
 /// A piecewise-linear shape through (x, y) points, constant beyond the first and last.
 ///

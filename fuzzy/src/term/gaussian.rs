@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, positive};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// exp(−(d/σ)²/2), the Gaussian of a distance `d` from the mean.
 ///

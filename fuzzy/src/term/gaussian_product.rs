@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::gaussian::tail;
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// A two-sided Gaussian: 1 between the means, with a Gaussian tail on each side.
 ///

@@ -60,14 +60,14 @@ use serde::{Deserialize, Serialize};
 /// each shape provides as a private `fn unit(&self, x: f64) -> f64` for non-NaN `x`).
 ///
 /// For a shape whose parameters are all `f64` it also writes the registry's
-/// [`Positional`](shape::Positional) impl: the file name, the field names (which are the
+/// [`Positional`](registry::Positional) impl: the file name, the field names (which are the
 /// struct's, in constructor order) and the positional constructor. Other shapes
 /// (`Discrete`) write that impl by hand.
 macro_rules! shape_common {
     ($shape:ident, $name:literal, $raw:ident { $($field:ident : f64),+ $(,)? }) => {
         shape_common!(@common $shape, $name, $raw { $($field: f64),+ });
 
-        impl crate::term::shape::Positional for $shape {
+        impl crate::term::registry::Positional for $shape {
             const NAME: &'static str = $name;
             const FIELDS: &'static [&'static str] = &[$(stringify!($field),)+ "height"];
 
@@ -77,7 +77,7 @@ macro_rules! shape_common {
                     [$($field,)+ height] => Self::new($($field),+)?.with_height(height),
                     _ => Err(crate::term::ShapeError::Arity {
                         shape: $name,
-                        expected: <Self as crate::term::shape::Positional>::FIELDS.len() - 1,
+                        expected: <Self as crate::term::registry::Positional>::FIELDS.len() - 1,
                         got: p.len(),
                     }),
                 }
@@ -158,6 +158,7 @@ mod gaussian_product;
 mod pi_shape;
 mod ramp;
 mod rectangle;
+mod registry;
 mod s_shape;
 mod shape;
 mod sigmoid;
@@ -177,8 +178,9 @@ pub use gaussian_product::GaussianProduct;
 pub use pi_shape::PiShape;
 pub use ramp::Ramp;
 pub use rectangle::Rectangle;
+pub use registry::{Foreign, ShapeInfo};
 pub use s_shape::{SShape, ZShape};
-pub use shape::{Foreign, Shape, ShapeInfo};
+pub use shape::Shape;
 pub use sigmoid::{Sigmoid, SigmoidDifference, SigmoidProduct};
 pub use spike::Spike;
 pub use trapezoid::Trapezoid;

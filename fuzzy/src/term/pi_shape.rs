@@ -4,8 +4,8 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, le, lt, span};
+use super::registry::{Compat, Foreign};
 use super::s_shape::{s_curve, z_curve};
-use super::shape::{Compat, Foreign};
 
 /// A π-shaped spline: an S-edge up from `bottom_left` to `top_left`, 1 up to `top_right`,
 /// and a Z-edge down to `bottom_right`.

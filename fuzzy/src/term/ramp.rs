@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, span};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// A linear edge: 0 at `start`, 1 at `end`, constant beyond them; rising if
 /// `start < end`, falling if `start > end`.

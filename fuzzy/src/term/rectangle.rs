@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, lt};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// A rectangle: 1 on \[`start`, `end`\], 0 elsewhere.
 ///

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, lt, span};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// The S-spline from 0 at `a` to 1 at `b`, for a < b and x not NaN.
 ///

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, non_zero};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// The logistic function 1 / (1 + exp(−z)); 0 at z = −∞, 1 at z = +∞, never NaN for
 /// non-NaN z.

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, le, lt, span};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// A trapezoid: 0 at `a`, rising linearly to 1 at `b`, 1 up to `c`, falling to 0 at `d`.
 ///

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, le, lt, span};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// A triangle: 0 at `a`, rising linearly to 1 at `b`, falling linearly to 0 at `c`.
 ///
