@@ -35,7 +35,6 @@
 //!     ],
 //! )
 //! ```
-//!
 
 mod error;
 mod ron;
@@ -156,12 +155,14 @@ impl Engine {
         load_str(&ron::RON, src, None)
     }
 
-    /// Loads an engine from a RON file; errors name the file.
+    /// Loads an engine from a file in the format its extension names (`.ron`, in any case);
+    /// errors name the file.
     ///
     /// # Errors
     ///
-    /// [`LoadError::Read`] if the file cannot be read, [`LoadError::Encoding`] if it is not
-    /// UTF-8, and otherwise as [`Engine::from_ron_str`].
+    /// [`LoadError::UnknownFormat`] for any other extension, [`LoadError::Read`] if the file
+    /// cannot be read, [`LoadError::Encoding`] if it is not UTF-8, and otherwise as
+    /// [`Engine::from_ron_str`].
     ///
     /// # Examples
     ///
@@ -203,12 +204,13 @@ impl Engine {
         (ron::RON.write)(self.spec())
     }
 
-    /// Writes the engine to a RON file (see [`Engine::to_ron_string`]).
+    /// Writes the engine to a file in the format its extension names (see
+    /// [`Engine::to_ron_string`] for `.ron`).
     ///
     /// # Errors
     ///
-    /// [`LoadError::Write`] if the file cannot be written, and as
-    /// [`Engine::to_ron_string`].
+    /// [`LoadError::UnknownFormat`] for an unknown extension, [`LoadError::Write`] if the
+    /// file cannot be written, and as [`Engine::to_ron_string`].
     ///
     /// # Examples
     ///
@@ -252,7 +254,7 @@ impl EngineSpec {
         load_str(&ron::RON, src, None).map(|e| e.spec().clone())
     }
 
-    /// Loads and validates a specification from a RON file.
+    /// Loads and validates a specification from a file in the format its extension names.
     ///
     /// # Errors
     ///
@@ -291,12 +293,13 @@ impl EngineSpec {
         (ron::RON.write)(self)
     }
 
-    /// Writes the specification to a RON file (see [`EngineSpec::to_ron_string`]).
+    /// Writes the specification to a file in the format its extension names (see
+    /// [`EngineSpec::to_ron_string`] for `.ron`).
     ///
     /// # Errors
     ///
-    /// [`LoadError::Write`] if the file cannot be written, and as
-    /// [`EngineSpec::to_ron_string`].
+    /// [`LoadError::UnknownFormat`] for an unknown extension, [`LoadError::Write`] if the
+    /// file cannot be written, and as [`EngineSpec::to_ron_string`].
     ///
     /// # Examples
     ///

@@ -34,7 +34,7 @@ pub(crate) trait Compat {
 /// A shape as another tool names it: the tool's name and, in the tool's positional order,
 /// the names of our parameters (see [`ShapeInfo::params`]).
 ///
-/// MATLAB's `gaussmf` takes `[sigma c]`, so its entry for [`Gaussian`] is
+/// MATLAB's `gaussmf` takes `[sigma c]`, so its entry for [`Gaussian`](super::Gaussian) is
 /// `("gaussmf", ["sd", "mean"])`. A trailing height, where the tool has one (fuzzylite), is
 /// not listed.
 ///
@@ -75,7 +75,7 @@ impl Foreign {
 ///
 /// [`ShapeInfo::all`] lists every built-in shape once, in the order of [`Shape`]'s
 /// variants. Positional parameters are in constructor order (the order of
-/// [`ShapeInfo::params`]), optionally followed by the height; [`Discrete`]'s one parameter
+/// [`ShapeInfo::params`]), optionally followed by the height; [`Discrete`](super::Discrete)'s one parameter
 /// `points` is positionally `x0, y0, x1, y1, …` (an odd count ends with the height).
 ///
 /// # Examples
@@ -162,7 +162,7 @@ impl ShapeInfo {
         self.fields
     }
 
-    /// MATLAB's names for the shape (two for [`Ramp`]: `linsmf` and `linzmf`); empty if
+    /// MATLAB's names for the shape (two for [`Ramp`](super::Ramp): `linsmf` and `linzmf`); empty if
     /// MATLAB has none.
     #[must_use]
     pub fn matlab(&self) -> &'static [Foreign] {
