@@ -256,10 +256,9 @@ mod tests {
     /// and maps the parameters both ways.
     #[test]
     fn foreign_names_map_parameters_both_ways() {
-        let tools: [(
-            fn(&ShapeInfo) -> &'static [Foreign],
-            fn(&str) -> Option<(&'static ShapeInfo, &'static Foreign)>,
-        ); 2] = [
+        type Names = fn(&ShapeInfo) -> &'static [Foreign];
+        type Find = fn(&str) -> Option<(&'static ShapeInfo, &'static Foreign)>;
+        let tools: [(Names, Find); 2] = [
             (ShapeInfo::matlab, ShapeInfo::find_matlab),
             (ShapeInfo::fuzzylite, ShapeInfo::find_fuzzylite),
         ];
