@@ -16,34 +16,37 @@
 //! not per rule. Other operator sets take the general per-consequent path.
 
 mod build;
+mod error;
 mod eval;
+mod rules;
 
 use alloc::string::String;
 use alloc::sync::Arc;
 use alloc::vec::Vec;
 use core::ops::Range;
 
-use serde::{Deserialize, Serialize};
-
+use crate::Error;
 use crate::defuzz::{DefuzzifierKind, Grid};
 use crate::norm::{SNormKind, TNormKind};
 use crate::rule::{Hedge, Rule, RuleBase};
 use crate::term::Shape;
 use crate::variable::{Fallback, InputVariable, OutOfRange, OutputVariable, Universe};
-use crate::{Error, SpecError};
 
 pub(crate) use build::{MAX_POINTS, MAX_SAMPLES};
+pub use error::{EvalError, SpecError};
 pub use eval::Scratch;
 
 /// Everything an engine is made of, as plain data with names as strings.
 ///
 /// This is what builders and files produce and what is saved back; [`Engine::from_spec`]
 /// validates it and resolves every name.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+///
+/// It has no serde impl of its own: its one serialised form is the file form, read and
+/// written by [`EngineSpec::load`], [`EngineSpec::save`] and
+/// [`EngineSpec::to_ron_string`] (feature `std`), so text written is always text that loads.
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct EngineSpec {
     /// A name for messages and files.
-    #[serde(default)]
     pub name: String,
     /// Input variables, in the order `evaluate` takes their values.
     pub inputs: Vec<InputVariable>,
@@ -260,7 +263,10 @@ impl Engine {
     }
 
     /// The same engine with rule folding switched off: every output takes the general
-    /// per-consequent path. Only for testing that both paths agree.
+    /// per-consequent path. Only for testing that both paths agree: behind the unstable
+    /// `internal-test-hooks` feature, which only this workspace's own tests and benches
+    /// enable.
+    #[cfg(any(test, feature = "internal-test-hooks"))]
     #[doc(hidden)]
     #[must_use]
     pub fn without_folding(mut self) -> Self {

@@ -1,15 +1,22 @@
-//! [`Shape`]: the closed enum of built-in membership functions.
+//! [`Shape`]: the closed enum of built-in membership functions, and the list that the enum
+//! and the shape registry ([`ShapeInfo`], in `registry.rs`) are written from.
+//!
+//! A new shape is a file `term/NAME.rs` (the type, `shape_common!`, and an `impl Compat`
+//! with its MATLAB and fuzzylite names) plus one line in the `shapes!` list below.
+
+use alloc::vec::Vec;
 
 use serde::{Deserialize, Serialize};
 
+use super::registry::{Compat, Positional, build};
 use super::{
     Bell, Binary, Concave, Constant, Cosine, Discrete, Gaussian, GaussianProduct,
-    MembershipFunction, PiShape, Ramp, Rectangle, SShape, ShapeError, Sigmoid, SigmoidDifference,
-    SigmoidProduct, Spike, Trapezoid, Triangle, ZShape,
+    MembershipFunction, PiShape, Ramp, Rectangle, SShape, ShapeError, ShapeInfo, Sigmoid,
+    SigmoidDifference, SigmoidProduct, Spike, Trapezoid, Triangle, ZShape,
 };
 
-/// Writes the enum, its static-dispatch `MembershipFunction` impl, `kind_name`, `height`
-/// and one `From` per variant, so a new shape is one line here.
+/// Writes the enum, its static-dispatch `MembershipFunction` impl, `kind_name`, `height`,
+/// `params`, one `From` per variant, and the registry, so a new shape is one line here.
 macro_rules! shapes {
     ($($(#[$doc:meta])* $variant:ident,)+) => {
         /// Any built-in membership function; what files deserialize into.
@@ -49,7 +56,25 @@ macro_rules! shapes {
             #[must_use]
             pub fn kind_name(&self) -> &'static str {
                 match self {
-                    $(Shape::$variant(_) => stringify!($variant),)+
+                    $(Shape::$variant(_) => <$variant as Positional>::NAME,)+
+                }
+            }
+
+            /// The shape's registry entry.
+            #[must_use]
+            pub fn info(&self) -> &'static ShapeInfo {
+                let i = match self {
+                    $(Shape::$variant(_) => Index::$variant,)+
+                };
+                &REGISTRY[i as usize]
+            }
+
+            /// The positional parameters (see [`ShapeInfo`]), followed by the height unless
+            /// it is 1: `ShapeInfo::build` of them gives the shape back.
+            #[must_use]
+            pub fn params(&self) -> Vec<f64> {
+                match self {
+                    $(Shape::$variant(s) => s.params(),)+
                 }
             }
 
@@ -72,6 +97,24 @@ macro_rules! shapes {
                 }
             }
         }
+
+        /// Registry positions, in variant order.
+        #[derive(Clone, Copy)]
+        #[allow(clippy::enum_variant_names)]
+        enum Index {
+            $($variant,)+
+        }
+
+        pub(super) const REGISTRY: &[ShapeInfo] = &[$(ShapeInfo {
+            name: <$variant as Positional>::NAME,
+            fields: <$variant as Positional>::FIELDS,
+            matlab: <$variant as Compat>::MATLAB,
+            fuzzylite: <$variant as Compat>::FUZZYLITE,
+            example: <$variant as Compat>::EXAMPLE,
+            build: build::<$variant>,
+        },)+];
+
+        pub(super) const NAMES: &[&str] = &[$(<$variant as Positional>::NAME,)+];
 
         $(
             impl From<$variant> for Shape {
@@ -141,5 +184,51 @@ mod tests {
         assert_eq!(h.height(), 0.25);
         // 0.25 · 0.5
         assert_eq!(h.membership(3.0), 0.125);
+    }
+
+    fn options() -> ron::Options {
+        ron::Options::default()
+            .with_default_extension(ron::extensions::Extensions::UNWRAP_VARIANT_NEWTYPES)
+    }
+
+    /// Every registered shape: built from its example, named as files name it, its
+    /// positional parameters and its RON text give it back, and the RON text spells the
+    /// registry's field names.
+    #[test]
+    fn every_registered_shape_round_trips() {
+        assert_eq!(ShapeInfo::all().len(), ShapeInfo::names().len());
+        for info in ShapeInfo::all() {
+            let name = info.name();
+            assert_eq!(ShapeInfo::find(name).map(ShapeInfo::name), Some(name));
+            let shape = info.build(info.example()).unwrap();
+            assert_eq!(shape.kind_name(), name);
+            assert_eq!(shape.info().name(), name);
+            assert_eq!(info.build(&shape.params()).unwrap(), shape, "{name}");
+            let high = shape.clone().with_height(0.5).unwrap();
+            assert_eq!(info.build(&high.params()).unwrap(), high, "{name}");
+            for s in [&shape, &high] {
+                let text = options().to_string(s).unwrap();
+                assert!(text.starts_with(&alloc::format!("{name}(")), "{text}");
+                let back: Shape = options().from_str(&text).unwrap();
+                assert_eq!(&back, s, "{text}");
+                let given = info
+                    .fields()
+                    .iter()
+                    .filter(|f| text.contains(&alloc::format!("{f}:")));
+                let expected = if s.height() == 1.0 {
+                    info.params().len()
+                } else {
+                    info.fields().len()
+                };
+                assert_eq!(given.count(), expected, "{text}");
+            }
+            let too_many: Vec<f64> = (0..info.fields().len() + 1).map(|_| 0.5).collect();
+            if name != "Discrete" {
+                assert!(
+                    matches!(info.build(&too_many), Err(ShapeError::Arity { .. })),
+                    "{name}"
+                );
+            }
+        }
     }
 }
