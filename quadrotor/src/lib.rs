@@ -48,19 +48,26 @@ pub mod model;
 pub mod report;
 pub mod scenario;
 pub mod sense;
+mod simulation;
 mod trajectory;
 
 /// The linear-algebra crate of the public API (positions, rates and states are `nalgebra` vectors).
 pub use nalgebra;
 
-pub use control::{Controller, PdConfig, PdController, PdGains, Setpoint, StandPd};
+pub use control::{
+    AltitudeSwitch, Controller, FuzzyScale, HybridConfig, HybridFuzzyPd, Kappa, Module,
+    OutputGains, PdConfig, PdController, PdGains, Reading, RuleTexts, Setpoint, StandFuzzy,
+    StandPd,
+};
 pub use error::Error;
 pub use integrate::{Euler, Integrator, IntegratorKind, Rk4};
 pub use metrics::{FlightMetrics, StandMetrics};
 pub use model::{
-    Command, Dynamics, GyroSign, Mixer, ModelConfig, ModelForm, NewtonEuler, PaperForm,
-    QuadrotorParams, Saturation, State, StateField,
+    Command, Disturbance, DisturbanceSchedule, Dynamics, GyroSign, Mixer, ModelConfig, ModelForm,
+    NewtonEuler, PaperForm, QuadrotorParams, Saturation, StandConfig, StandDynamics, StandInput,
+    State, StateField,
 };
 pub use scenario::{ControlTiming, NoiseReading, Scenario, StandScenario};
 pub use sense::{Noisy, Perfect, Sensor};
+pub use simulation::{Actuate, Actuated, Plant, Simulation, Timing};
 pub use trajectory::Trajectory;

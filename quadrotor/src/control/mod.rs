@@ -10,7 +10,7 @@
 //! A controller is called by the runner every control period and its command is held
 //! (zero-order hold) until the next call; see [`crate::scenario::ControlTiming`].
 
-pub mod fuzzy_pd;
+mod fuzzy_pd;
 mod pd;
 mod stand;
 mod stand_fuzzy;

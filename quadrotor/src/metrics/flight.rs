@@ -4,8 +4,8 @@ use super::{
     MeanStd, control_effort, iae, mean_std, overshoot, peak_to_peak, reach_time,
     saturation_fraction, settling_time, steady_state_error,
 };
+use crate::model::Disturbance;
 use crate::model::StateField;
-use crate::scenario::Disturbance;
 use crate::trajectory::Trajectory;
 
 /// Metrics of a free-flight run (digest §8.1–8.2).

@@ -7,18 +7,24 @@
 //! | [`Mixer`], [`Actuator`] | inverse of eq. (15), limits, motor lag | digest §3.3 |
 //! | [`NewtonEuler`] | full rigid-body model | digest §3.1 |
 //! | [`PaperForm`] | corrected eqs. (9)–(14) | digest §3.2 |
+//! | [`StandDynamics`], [`StandConfig`] | the 1-DoF yaw test stand | §5, digest §8.3 |
+//! | [`Disturbance`], [`DisturbanceSchedule`] | seeded yaw-torque pulses | §5 exp. 4, digest §8.3 |
 
+mod disturbance;
 mod newton_euler;
 mod params;
 mod rotor;
+mod stand;
 mod state;
 
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
+pub use disturbance::{Disturbance, DisturbanceSchedule};
 pub use newton_euler::{NewtonEuler, PaperForm};
 pub use params::QuadrotorParams;
 pub use rotor::{Actuation, Actuator, Command, Mixer, RotorLimits, Saturation};
+pub use stand::{StandConfig, StandDynamics, StandInput};
 pub use state::{State, StateField, euler_rates, rotation};
 
 /// A continuous-time model ẋ = f(t, x, u) with an `N`-element state.

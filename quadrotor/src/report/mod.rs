@@ -28,8 +28,8 @@ use std::path::Path;
 
 pub use csv::{TRAJECTORY_COLUMNS, csv_field, csv_string, trajectory_csv, write_trajectory_csv};
 pub use figure::{
-    Figure, LineStyle, MAX_POINTS, Panel, Rgb, Series, SurfaceAxes, flight_figure,
-    membership_figure, stand_figure, surface_svg, write_surface_svg,
+    Figure, HeatMap, LineStyle, MAX_POINTS, Panel, PanelKind, Rgb, Series, SurfaceAxes,
+    flight_figure, membership_figure, stand_figure, surface_figure, surface_svg, write_surface_svg,
 };
 pub use paper::{
     Better, PAPER_TABLE5, Table5, criterion_median_ns, parse_median, stand_table, step_table,

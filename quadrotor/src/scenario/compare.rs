@@ -4,10 +4,11 @@
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
-use super::{Disturbance, Scenario, StandScenario};
+use super::{Scenario, StandScenario};
 use crate::control::{Controller, HybridFuzzyPd, PdController, StandFuzzy, StandPd};
 use crate::error::Error;
 use crate::metrics::{FlightMetrics, MeanStd, StandMetrics, mean_std};
+use crate::model::{Disturbance, DisturbanceSchedule};
 use crate::model::{QuadrotorParams, StateField};
 use crate::trajectory::Trajectory;
 
@@ -95,7 +96,7 @@ impl StandScenario {
     pub fn events(&self) -> Vec<Disturbance> {
         self.disturbances
             .as_ref()
-            .map(super::DisturbanceSchedule::events)
+            .map(DisturbanceSchedule::events)
             .unwrap_or_default()
     }
 

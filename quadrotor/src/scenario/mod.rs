@@ -31,9 +31,7 @@ pub use compare::{
     ControllerKind, FlightComparison, PAPER_TABLE4, PaperRow, StandComparison, Statistic, Table4,
     Table4Row, Verdict, compare_flight, compare_stand, table4,
 };
-pub use stand::{
-    Disturbance, DisturbanceSchedule, StandConfig, StandDynamics, StandInput, StandScenario,
-};
+pub use stand::StandScenario;
 
 /// When the controller runs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -216,8 +214,8 @@ impl Scenario {
     pub fn run<C: Controller + ?Sized>(&self, controller: &mut C) -> Result<Trajectory, Error> {
         let (params, gyro_sign) = (self.params, self.model.gyro_sign);
         match self.model.form {
-            ModelForm::Full => flight::run(self, &NewtonEuler { params, gyro_sign }, controller),
-            ModelForm::Paper => flight::run(self, &PaperForm { params, gyro_sign }, controller),
+            ModelForm::Full => flight::run(self, NewtonEuler { params, gyro_sign }, controller),
+            ModelForm::Paper => flight::run(self, PaperForm { params, gyro_sign }, controller),
         }
     }
 }

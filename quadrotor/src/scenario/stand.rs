@@ -1,127 +1,20 @@
-//! The yaw-only gimbal test stand of Erginer & Altuğ §5 as its own 1-DoF model (digest §8.3).
+//! The test-stand experiments of Erginer & Altuğ §5 (digest §8.3) and their runner: a
+//! [`Simulation`] of [`StandDynamics`] with the stick, delay and disturbance actuator.
 
 use std::path::Path;
 
 use nalgebra::{SVector, Vector3};
-use rand::rngs::StdRng;
-use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 
 use crate::control::{Controller, Setpoint};
 use crate::error::{Error, non_negative, positive, steps_per};
-use crate::integrate::{Integrator, IntegratorKind};
-use crate::model::{Command, Dynamics, State};
-use crate::sense::DelayLine;
+use crate::integrate::IntegratorKind;
+use crate::model::{
+    Command, Disturbance, DisturbanceSchedule, StandConfig, StandDynamics, StandInput,
+};
+use crate::sense::{DelayLine, Perfect};
+use crate::simulation::{Actuate, Actuated, Simulation, Timing};
 use crate::trajectory::Trajectory;
-
-/// Physical assumptions for the stand (the paper gives none; digest §8.3).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct StandConfig {
-    /// Yaw inertia I_z, kg m². OS4 1.3e-2 (digest §4.2; the Draganflyer's is unknown).
-    pub inertia: f64,
-    /// Viscous stand friction c_ψ, N m s. 1e-3 (assumption, digest §8.3).
-    pub friction: f64,
-    /// Yaw authority U4,max at full stick, N m. OS4 with r_tw = 2: 0.153 (digest §3.3).
-    pub u4_max: f64,
-    /// First-order lag τ_m of the yaw torque, s; `None` (default) = none. Digest §8.3 suggests
-    /// 0.1 s when enabled; with it the experiment-1 PD overshoots ≈ 64 %, so the reproduction
-    /// default follows the paper, which has no motor dynamics.
-    pub motor_lag: Option<f64>,
-    /// Pure command delay t_d, s (whole multiple of dt). Default 40 ms (RC PPM, digest §8.3).
-    pub command_delay: f64,
-}
-
-impl Default for StandConfig {
-    fn default() -> Self {
-        Self {
-            inertia: 1.3e-2,
-            friction: 1e-3,
-            u4_max: 0.153,
-            motor_lag: None,
-            command_delay: 0.04,
-        }
-    }
-}
-
-/// Yaw-torque pulses τ_d = s_k A for `duration` s at each of `times`, with seeded random signs
-/// s_k = ±1 (digest §8.3, experiment 4).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DisturbanceSchedule {
-    /// Pulse start times, s. Experiment 4: 3, 6, 10 s.
-    pub times: Vec<f64>,
-    /// Pulse length, s. 0.2 s.
-    pub duration: f64,
-    /// Pulse magnitude A, N m. 0.5 U4,max.
-    pub amplitude: f64,
-    /// Seed of the signs.
-    pub seed: u64,
-}
-
-/// One disturbance pulse.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Disturbance {
-    /// Start, s.
-    pub start: f64,
-    /// Length, s.
-    pub duration: f64,
-    /// Signed torque, N m.
-    pub torque: f64,
-}
-
-impl DisturbanceSchedule {
-    /// The pulses, signs drawn from the seed (identical for every controller).
-    #[must_use]
-    pub fn events(&self) -> Vec<Disturbance> {
-        let mut rng = StdRng::seed_from_u64(self.seed);
-        self.times
-            .iter()
-            .map(|&start| {
-                let sign = if rng.random::<bool>() { 1.0 } else { -1.0 };
-                Disturbance {
-                    start,
-                    duration: self.duration,
-                    torque: sign * self.amplitude,
-                }
-            })
-            .collect()
-    }
-}
-
-/// Input of [`StandDynamics`] over one step.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct StandInput {
-    /// Commanded yaw torque (after the delay), N m.
-    pub torque: f64,
-    /// External disturbance torque τ_d, N m.
-    pub disturbance: f64,
-}
-
-/// I_z ψ̈ = τ_m − c_ψ ψ̇ + τ_d, with τ̇_m = (U4 − τ_m)/τ_lag (or τ_m = U4 without lag).
-/// State `[ψ, ψ̇, τ_m]`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct StandDynamics {
-    /// Stand parameters.
-    pub config: StandConfig,
-}
-
-impl Dynamics<3> for StandDynamics {
-    type Input = StandInput;
-
-    fn derivative(&self, _t: f64, x: &SVector<f64, 3>, u: &StandInput) -> SVector<f64, 3> {
-        let c = &self.config;
-        let (torque, lag_rate) = match c.motor_lag {
-            Some(tau) => (x[2], (u.torque - x[2]) / tau),
-            None => (u.torque, 0.0),
-        };
-        SVector::<f64, 3>::new(
-            x[1],
-            (torque - c.friction * x[1] + u.disturbance) / c.inertia,
-            lag_rate,
-        )
-    }
-}
 
 /// A test-stand experiment (digest §8.3).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -265,65 +158,58 @@ impl StandScenario {
             .as_ref()
             .map(DisturbanceSchedule::events)
             .unwrap_or_default();
-        let dynamics = StandDynamics { config: *c };
+        let mut sim = Simulation {
+            dynamics: StandDynamics { config: *c },
+            integrator: IntegratorKind::Rk4,
+            sensor: Perfect,
+            actuator: StandActuator {
+                u4_max: c.u4_max,
+                line: DelayLine::new(delay),
+                events,
+            },
+            timing: Timing {
+                dt: self.dt,
+                steps,
+                control_every,
+                control_dt: self.control_period,
+                record_every: self.record_every,
+                continuous: false,
+            },
+        };
         let setpoint = Setpoint::hold(Vector3::zeros(), self.target_yaw);
-        let mut line = DelayLine::new(delay);
-        controller.reset();
-        let mut traj = Trajectory::with_capacity(
-            &self.name,
-            controller.name(),
-            setpoint,
-            steps / self.record_every + 1,
-        );
-        let mut x = SVector::<f64, 3>::new(self.initial_yaw, 0.0, 0.0);
-        let mut command = Command::default();
-        for k in 0..=steps {
-            #[allow(clippy::cast_precision_loss)]
-            let t = k as f64 * self.dt;
-            let truth = stand_state(&x);
-            if let Some(field) = truth.first_non_finite() {
-                return Err(Error::Diverged {
-                    t,
-                    field: field.name(),
-                });
-            }
-            if k % control_every == 0 {
-                command = controller.update(&truth, &setpoint, self.control_period)?;
-                if let Some(field) = command.first_non_finite() {
-                    return Err(Error::Diverged { t, field });
-                }
-            }
-            let torque = line.push(command.u4.clamp(-c.u4_max, c.u4_max));
-            if k % self.record_every == 0 {
-                let saturated = command.u4.abs() >= c.u4_max;
-                traj.push(t, truth, truth, command, [0.0; 4], saturated);
-            }
-            if k == steps {
-                break;
-            }
-            let mid = t + 0.5 * self.dt;
-            let disturbance: f64 = events
-                .iter()
-                .filter(|e| mid >= e.start && mid < e.start + e.duration)
-                .map(|e| e.torque)
-                .sum();
-            let input = StandInput {
-                torque,
-                disturbance,
-            };
-            x = IntegratorKind::Rk4.step(|t, x| dynamics.derivative(t, x, &input), t, &x, self.dt);
-            if c.motor_lag.is_none() {
-                x[2] = torque;
-            }
-        }
-        Ok(traj)
+        let initial = SVector::<f64, 3>::new(self.initial_yaw, 0.0, 0.0);
+        sim.run(&self.name, initial, &setpoint, controller)
     }
 }
 
-fn stand_state(x: &SVector<f64, 3>) -> State {
-    State {
-        attitude: Vector3::new(0.0, 0.0, x[0]),
-        body_rates: Vector3::new(0.0, 0.0, x[1]),
-        ..State::default()
+/// The stand's actuator: the stick clamped to ±U4,max, the command delay, and the disturbance
+/// pulses evaluated at the middle of each step.
+#[derive(Debug, Clone)]
+struct StandActuator {
+    u4_max: f64,
+    line: DelayLine<f64>,
+    events: Vec<Disturbance>,
+}
+
+impl Actuate for StandActuator {
+    type Input = StandInput;
+
+    fn apply(&mut self, command: &Command, t: f64, dt: f64) -> Actuated<StandInput> {
+        let torque = self.line.push(command.u4.clamp(-self.u4_max, self.u4_max));
+        let mid = t + 0.5 * dt;
+        let disturbance: f64 = self
+            .events
+            .iter()
+            .filter(|e| mid >= e.start && mid < e.start + e.duration)
+            .map(|e| e.torque)
+            .sum();
+        Actuated {
+            input: StandInput {
+                torque,
+                disturbance,
+            },
+            speeds: [0.0; 4],
+            saturated: command.u4.abs() >= self.u4_max,
+        }
     }
 }

@@ -1,0 +1,18 @@
+//! SVG figures with plotters (SVG backend only, no system fonts: text is laid out with plotters'
+//! naive font metrics and rendered by the viewer).
+//!
+//! | builder | figure | paper |
+//! |---|---|---|
+//! | [`flight_figure`] | x, y, z (m) and φ, θ, ψ (deg) against t | Figs. 5, 6 |
+//! | [`stand_figure`] | yaw (deg), yaw rate (deg/s) (and U4) against t, pulses shaded | Figs. 10–14 |
+//! | [`surface_svg`] | control surface of a fuzzy module as a heat map with a colour bar | Fig. 2 modules |
+//! | [`membership_figure`] | input and output membership functions of a fuzzy module | Figs. 3, 4 |
+
+mod backend;
+mod flight;
+mod fuzzy;
+mod model;
+
+pub use flight::{flight_figure, stand_figure};
+pub use fuzzy::{SurfaceAxes, membership_figure, surface_figure, surface_svg, write_surface_svg};
+pub use model::{Figure, HeatMap, LineStyle, MAX_POINTS, Panel, PanelKind, Rgb, Series};
