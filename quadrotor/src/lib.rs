@@ -28,7 +28,9 @@
 //! | [`control`] | the [`Controller`] trait, [`PdController`] (§5.1), [`StandPd`] (§8.3) |
 //! | [`scenario`] | [`Scenario`] (Simulations 1, 2) and [`StandScenario`] (test stand), RON files |
 //! | [`metrics`] | reach/settling/overshoot/RMS/IAE/effort/saturation, Table-4 statistics |
-//! | [`report`] | CSV, SVG figures (Figs. 5, 6, 10–14, surfaces, sets) and Tables 4, 5 |
+//! | [`simulation`](Simulation) | the one fixed-step loop of flight and stand: [`Simulation`] |
+//! | [`report`] | CSV, SVG figures (Figs. 5, 6, 10–14, surfaces, sets) and tables (rendering only) |
+//! | [`study`] | the reproduction end to end: Tables 4, 5, acceptance, the figure registry |
 //!
 //! # Conventions
 //!
@@ -49,6 +51,7 @@ pub mod report;
 pub mod scenario;
 pub mod sense;
 mod simulation;
+pub mod study;
 mod trajectory;
 
 /// The linear-algebra crate of the public API (positions, rates and states are `nalgebra` vectors).

@@ -8,10 +8,12 @@
 //! | [`stand_figure`] | yaw, yaw rate (and U4) on the test stand, pulses shaded | Figs. 10–14 |
 //! | [`surface_svg`] | a fuzzy module's control surface as a heat map | Fig. 2 modules |
 //! | [`membership_figure`] | a fuzzy module's input and output sets | Figs. 3, 4 |
-//! | [`table4_table`] | mean/std of φ, θ, ψ over seeds, % change with 95 % CI, verdict | Table 4 |
 //! | [`step_table`], [`stand_table`] | step metrics per axis / on the stand | §4, §5 |
-//! | [`Summary`], [`percent_change`] | mean, sample std and Student-t 95 % CI over seeds; Table-4 % change | – |
-//! | [`Table5`] | the qualitative comparison made measurable | Table 5 |
+//! | [`Summary`] | mean, sample std and Student-t 95 % CI over seeds | – |
+//! | [`Table`] | a titled table as Markdown or aligned text | – |
+//!
+//! `report` renders only: it knows runs, metrics and figures, not scenarios or the study
+//! (Tables 4 and 5 are built in [`crate::study`] on [`Table`]).
 //!
 //! Figures use plotters' SVG backend only (no system fonts; text is laid out with plotters'
 //! naive metrics and drawn by the viewer). Angles are radians in data and degrees on plot labels.
@@ -20,7 +22,7 @@
 
 mod csv;
 mod figure;
-mod paper;
+mod metric_tables;
 mod stats;
 mod table;
 
@@ -31,11 +33,8 @@ pub use figure::{
     Figure, HeatMap, LineStyle, MAX_POINTS, Panel, PanelKind, Rgb, Series, SurfaceAxes,
     flight_figure, membership_figure, stand_figure, surface_figure, surface_svg, write_surface_svg,
 };
-pub use paper::{
-    Better, PAPER_TABLE5, Table5, criterion_median_ns, parse_median, stand_table, step_table,
-    table4_table, verdict_text,
-};
-pub use stats::{Summary, percent_change, student_t_975};
+pub use metric_tables::{stand_table, step_table};
+pub use stats::{Summary, student_t_975};
 pub use table::{Align, Table, fmt_opt, fmt_sig};
 
 use crate::error::Error;

@@ -101,22 +101,3 @@ impl Summary {
         0.5 * (self.ci95.1 - self.ci95.0)
     }
 }
-
-/// The paper's Table-4 "% change" = (|PD| − |Fz|)/|PD|·100: positive when the fuzzy value is
-/// smaller in magnitude (fuzzy better). `None` if PD is 0 or either value is not finite.
-///
-/// # Examples
-/// ```
-/// use quadrotor::report::percent_change;
-/// // Table 4, yaw mean: PD 0.0483, fuzzy 0.0083 → 82.8 %.
-/// let c = percent_change(0.0483, 0.0083).ok_or("pd = 0")?;
-/// assert!((c - 82.8).abs() < 0.05);
-/// # Ok::<(), &str>(())
-/// ```
-#[must_use]
-pub fn percent_change(pd: f64, fuzzy: f64) -> Option<f64> {
-    if !pd.is_finite() || !fuzzy.is_finite() || pd == 0.0 {
-        return None;
-    }
-    Some((pd.abs() - fuzzy.abs()) / pd.abs() * 100.0)
-}

@@ -8,10 +8,9 @@
 //! | Stand exp. 1, 3, 4 | [`StandScenario::experiment1`], … | `scenarios/stand_exp*.ron` | §5; digest §8.3 |
 //! | Stand exp. 2 (fuzzy) | [`StandScenario::experiment2`] | – | §5; digest §8.3 |
 //!
-//! PD versus fuzzy: [`ControllerKind`], [`Scenario::run_kind`], [`compare_flight`],
-//! [`compare_stand`] and [`table4`] (Table 4 over seeds with bootstrap intervals).
+//! The runners build a [`Simulation`](crate::Simulation). PD against fuzzy, Table 4 and the
+//! rest of the reproduction study are in [`crate::study`].
 
-mod compare;
 mod flight;
 mod io;
 mod stand;
@@ -27,10 +26,6 @@ use crate::integrate::IntegratorKind;
 use crate::model::{ModelConfig, ModelForm, NewtonEuler, PaperForm, QuadrotorParams, State};
 use crate::sense::{NoiseConfig, SensorConfig};
 use crate::trajectory::Trajectory;
-pub use compare::{
-    ControllerKind, FlightComparison, PAPER_TABLE4, PaperRow, StandComparison, Statistic, Table4,
-    Table4Row, Verdict, compare_flight, compare_stand, table4,
-};
 pub use stand::StandScenario;
 
 /// When the controller runs.

@@ -68,6 +68,17 @@ impl StandScenario {
         }
     }
 
+    /// Experiment 2: fuzzy yaw step 0 → 30°, 10 s (Erginer & Altuğ §5; digest §8.3).
+    #[must_use]
+    pub fn experiment2() -> Self {
+        Self {
+            name: "stand_exp2".into(),
+            description: "Test stand experiment 2: fuzzy yaw step 0 → 30°".into(),
+            target_yaw: 30f64.to_radians(),
+            ..Self::experiment1()
+        }
+    }
+
     /// Experiment 3: the 0 → 50° step on which PD and fuzzy are compared (digest §8.3).
     #[must_use]
     pub fn experiment3() -> Self {
@@ -106,6 +117,15 @@ impl StandScenario {
             Self::experiment3(),
             Self::experiment4(),
         ]
+    }
+
+    /// The disturbance pulses of this experiment (empty without a schedule).
+    #[must_use]
+    pub fn events(&self) -> Vec<Disturbance> {
+        self.disturbances
+            .as_ref()
+            .map(DisturbanceSchedule::events)
+            .unwrap_or_default()
     }
 
     /// Loads an experiment from a RON file.
@@ -153,11 +173,7 @@ impl StandScenario {
                 reason: "must be at least 1",
             });
         }
-        let events = self
-            .disturbances
-            .as_ref()
-            .map(DisturbanceSchedule::events)
-            .unwrap_or_default();
+        let events = self.events();
         let mut sim = Simulation {
             dynamics: StandDynamics { config: *c },
             integrator: IntegratorKind::Rk4,

@@ -1,0 +1,353 @@
+//! Table 4 (Erginer & Altuğ; digest §8.2) over seeds: PD and fuzzy on the same noise
+//! sequences, the paper's "% change" with a paired bootstrap interval, and its rendering.
+
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+
+use super::compare::run_seeds;
+use super::paper::{PaperRow, Statistic, TABLE4};
+use crate::error::Error;
+use crate::metrics::{FlightMetrics, MeanStd, mean_std};
+use crate::model::StateField;
+use crate::report::{Align, Table, csv_string, fmt_sig};
+use crate::scenario::Scenario;
+
+/// Bootstrap resamples behind each interval of Table 4.
+pub const BOOTSTRAP_RESAMPLES: usize = 2000;
+
+/// The paper's "% change" = (|PD| − |Fz|)/|PD|·100: positive when the fuzzy value is smaller in
+/// magnitude (fuzzy better).
+///
+/// `None` when it is undefined: the PD value is 0, or either value is not finite. Table 4 then
+/// shows NaN with an "inconclusive" verdict, and the bootstrap leaves such resamples out.
+///
+/// # Examples
+/// ```
+/// use quadrotor::study::percent_change;
+/// // Table 4, yaw mean: PD 0.0483, fuzzy 0.0083 → 82.8 %.
+/// let c = percent_change(0.0483, 0.0083).ok_or("pd = 0")?;
+/// assert!((c - 82.8).abs() < 0.05);
+/// assert_eq!(percent_change(0.0, 0.0), None);
+/// # Ok::<(), &str>(())
+/// ```
+#[must_use]
+pub fn percent_change(pd: f64, fuzzy: f64) -> Option<f64> {
+    if !pd.is_finite() || !fuzzy.is_finite() || pd == 0.0 {
+        return None;
+    }
+    let (p, f) = (pd.abs(), fuzzy.abs());
+    Some((p - f) / p * 100.0)
+}
+
+/// Whether a row supports the paper's claim that fuzzy is better (smaller |statistic|).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Verdict {
+    /// The whole 95 % confidence interval of the % change is above 0: fuzzy better.
+    Holds,
+    /// The whole interval is below 0: PD better, the claim does not hold.
+    Contradicted,
+    /// The interval contains 0 (or the % change is undefined).
+    Inconclusive,
+}
+
+impl Verdict {
+    /// `yes`, `no (PD better)` or `inconclusive`.
+    #[must_use]
+    pub fn text(self) -> &'static str {
+        match self {
+            Self::Holds => "yes",
+            Self::Contradicted => "no (PD better)",
+            Self::Inconclusive => "inconclusive",
+        }
+    }
+}
+
+/// One row of Table 4, over seeds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Table4Row {
+    /// e.g. `"pitch mean"`.
+    pub label: &'static str,
+    /// Roll, Pitch or Yaw.
+    pub field: StateField,
+    /// Mean or std.
+    pub statistic: Statistic,
+    /// The PD statistic: mean ± std over seeds, rad.
+    pub pd: MeanStd,
+    /// The fuzzy statistic: mean ± std over seeds, rad.
+    pub fuzzy: MeanStd,
+    /// [`percent_change`] of the seed means (NaN when undefined).
+    pub change: f64,
+    /// 95 % paired percentile-bootstrap interval of `change` over seeds
+    /// ([`BOOTSTRAP_RESAMPLES`] resamples).
+    pub change_ci: [f64; 2],
+    /// The paper's numbers.
+    pub paper: PaperRow,
+    /// Whether the paper's claim holds here.
+    pub verdict: Verdict,
+}
+
+/// Table 4 over seeds, PD and fuzzy on the same noise sequences.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table4 {
+    /// Scenario name (`simulation2a` or `simulation2b`).
+    pub scenario: String,
+    /// The seeds run.
+    pub seeds: Vec<u64>,
+    /// The paper's six rows in its order (pitch, roll, yaw; mean, std), true attitude.
+    pub rows: Vec<Table4Row>,
+    /// The same rows for the measured (noisy) attitude the controllers saw.
+    pub rows_measured: Vec<Table4Row>,
+    /// Per seed, the PD and fuzzy metrics (final distance, reach times, saturation, …).
+    pub runs: Vec<(FlightMetrics, FlightMetrics)>,
+}
+
+impl Table4 {
+    /// Final distance to the goal over seeds, (PD, fuzzy), m.
+    #[must_use]
+    pub fn final_distance(&self) -> (MeanStd, MeanStd) {
+        let pd: Vec<f64> = self.runs.iter().map(|r| r.0.final_distance).collect();
+        let fz: Vec<f64> = self.runs.iter().map(|r| r.1.final_distance).collect();
+        (mean_std(&pd), mean_std(&fz))
+    }
+
+    /// Rows (true attitude) where the claim holds and where it is contradicted.
+    #[must_use]
+    pub fn verdict_counts(&self) -> (usize, usize) {
+        let count = |v| self.rows.iter().filter(|r| r.verdict == v).count();
+        (count(Verdict::Holds), count(Verdict::Contradicted))
+    }
+}
+
+/// Runs `scenario` (Simulation 2a or 2b) with seeds `0..seeds` for both controllers, in
+/// parallel over the available cores, and computes Table 4. Deterministic for given inputs.
+///
+/// # Errors
+/// As [`Scenario::run`]; [`Error::InvalidParameter`] for fewer than 2 seeds.
+pub fn table4(scenario: &Scenario, seeds: u64) -> Result<Table4, Error> {
+    if seeds < 2 {
+        #[allow(clippy::cast_precision_loss)]
+        return Err(Error::InvalidParameter {
+            name: "seeds",
+            value: seeds as f64,
+            reason: "Table 4 needs at least 2 seeds",
+        });
+    }
+    let seed_list: Vec<u64> = (0..seeds).collect();
+    let runs = run_seeds(scenario, &seed_list)?;
+    let make = |measured: bool| -> Vec<Table4Row> {
+        TABLE4
+            .iter()
+            .map(|entry| {
+                let (field, statistic) = (entry.field, entry.statistic);
+                let pick = |m: &FlightMetrics| {
+                    let att = if measured {
+                        &m.attitude_measured
+                    } else {
+                        &m.attitude
+                    };
+                    let s = att[field.index() - StateField::Roll.index()];
+                    match statistic {
+                        Statistic::Mean => s.mean,
+                        Statistic::Std => s.std,
+                    }
+                };
+                let pd: Vec<f64> = runs.iter().map(|r| pick(&r.0)).collect();
+                let fz: Vec<f64> = runs.iter().map(|r| pick(&r.1)).collect();
+                let change =
+                    percent_change(mean_std(&pd).mean, mean_std(&fz).mean).unwrap_or(f64::NAN);
+                let change_ci = bootstrap(&pd, &fz);
+                let verdict = if change_ci[0] > 0.0 {
+                    Verdict::Holds
+                } else if change_ci[1] < 0.0 {
+                    Verdict::Contradicted
+                } else {
+                    Verdict::Inconclusive
+                };
+                Table4Row {
+                    label: entry.label,
+                    field,
+                    statistic,
+                    pd: mean_std(&pd),
+                    fuzzy: mean_std(&fz),
+                    change,
+                    change_ci,
+                    paper: entry.paper,
+                    verdict,
+                }
+            })
+            .collect()
+    };
+    Ok(Table4 {
+        scenario: scenario.name.clone(),
+        seeds: seed_list,
+        rows: make(false),
+        rows_measured: make(true),
+        runs,
+    })
+}
+
+/// 95 % percentile-bootstrap interval of [`percent_change`] of the means, resampling seeds in
+/// pairs; resamples with an undefined change are left out ([NaN, NaN] if all are).
+fn bootstrap(pd: &[f64], fz: &[f64]) -> [f64; 2] {
+    let n = pd.len();
+    let mut rng = StdRng::seed_from_u64(0x007A_B1E4);
+    let mut idx = vec![0; n];
+    #[allow(clippy::cast_precision_loss)]
+    let mean = |v: &[f64], ix: &[usize]| ix.iter().map(|&i| v[i]).sum::<f64>() / ix.len() as f64;
+    let mut stats: Vec<f64> = (0..BOOTSTRAP_RESAMPLES)
+        .filter_map(|_| {
+            for slot in &mut idx {
+                *slot = rng.random_range(0..n);
+            }
+            percent_change(mean(pd, &idx), mean(fz, &idx))
+        })
+        .collect();
+    if stats.is_empty() {
+        return [f64::NAN; 2];
+    }
+    stats.sort_by(f64::total_cmp);
+    let m = stats.len();
+    [stats[m / 40], stats[m - 1 - m / 40]]
+}
+
+/// Table 4 as a table: ours (mean ± std over seeds) beside the paper's, the % change with its
+/// 95 % interval, and whether the paper's claim "fuzzy better" holds. `measured` picks the rows
+/// of the noisy attitude the controllers saw instead of the true state.
+///
+/// # Examples
+/// ```
+/// use quadrotor::metrics::MeanStd;
+/// use quadrotor::study::{TABLE4, Table4, Table4Row, Verdict, table4_table};
+/// let e = TABLE4[4]; // yaw mean
+/// let row = Table4Row {
+///     label: e.label, field: e.field, statistic: e.statistic, paper: e.paper,
+///     pd: MeanStd { mean: 0.044, std: 0.002 },
+///     fuzzy: MeanStd { mean: 0.022, std: 0.001 },
+///     change: 50.0,
+///     change_ci: [45.0, 55.0],
+///     verdict: Verdict::Holds,
+/// };
+/// let t = Table4 { scenario: "simulation2a".into(), seeds: (0..20).collect(),
+///                  rows: vec![row], rows_measured: vec![], runs: vec![] };
+/// let md = table4_table(&t, false).to_markdown();
+/// assert!(md.contains("| yaw mean | 0.0220 ± 1.00e-3 | 0.0440 ± 2.00e-3 | 50.0 [45.0, 55.0] | 8.30e-3 | 0.0483 | 82.8 | yes |"));
+/// ```
+#[must_use]
+pub fn table4_table(t: &Table4, measured: bool) -> Table {
+    let rows = if measured { &t.rows_measured } else { &t.rows };
+    let what = if measured {
+        "measured (noisy) attitude"
+    } else {
+        "true attitude"
+    };
+    let mut table = Table::new(
+        format!("Table 4: {}, {what}, {} seeds", t.scenario, t.seeds.len()),
+        [
+            "row [rad]",
+            "fuzzy (ours)",
+            "PD (ours)",
+            "% change (ours) [95% CI]",
+            "fuzzy (paper)",
+            "PD (paper)",
+            "% change (paper)",
+            "paper's claim holds?",
+        ],
+    )
+    .with_align([
+        Align::Left,
+        Align::Right,
+        Align::Right,
+        Align::Right,
+        Align::Right,
+        Align::Right,
+        Align::Right,
+        Align::Left,
+    ]);
+    let pm = |s: &MeanStd| format!("{} ± {}", fmt_sig(s.mean), fmt_sig(s.std));
+    for r in rows {
+        table.push_row([
+            r.label.to_owned(),
+            pm(&r.fuzzy),
+            pm(&r.pd),
+            format!(
+                "{:.1} [{:.1}, {:.1}]",
+                r.change, r.change_ci[0], r.change_ci[1]
+            ),
+            fmt_sig(r.paper.fuzzy),
+            fmt_sig(r.paper.pd),
+            format!("{:.1}", r.paper.change),
+            r.verdict.text().to_owned(),
+        ]);
+    }
+    let holds = rows.iter().filter(|r| r.verdict == Verdict::Holds).count();
+    table.push_note(
+        "ours: the statistic of the attitude over [0, T] per seed; mean ± std over seeds",
+    );
+    table.push_note(
+        "% change = (|PD| − |Fz|)/|PD|·100 of the seed means; 95% paired percentile-bootstrap interval over seeds (same noise sequence for both controllers)",
+    );
+    table.push_note(format!(
+        "claim \"fuzzy better\" (% change > 0): yes = whole interval above 0, no = below 0; holds in {holds} of {} rows",
+        rows.len()
+    ));
+    table
+}
+
+/// Per-seed attitude statistics and final distances behind Table 4, as CSV text.
+#[must_use]
+pub fn seed_csv(t4: &Table4) -> String {
+    let header = [
+        "seed",
+        "controller",
+        "roll_mean_rad",
+        "roll_std_rad",
+        "pitch_mean_rad",
+        "pitch_std_rad",
+        "yaw_mean_rad",
+        "yaw_std_rad",
+        "final_distance_m",
+        "reach_5cm_s",
+    ];
+    let mut rows = Vec::new();
+    for (seed, (pd, fz)) in t4.seeds.iter().zip(&t4.runs) {
+        for (name, m) in [("PD", pd), ("Fuzzy", fz)] {
+            let mut r = vec![seed.to_string(), name.to_owned()];
+            for a in &m.attitude {
+                r.push(a.mean.to_string());
+                r.push(a.std.to_string());
+            }
+            r.push(m.final_distance.to_string());
+            r.push(m.reach_5cm().map_or_else(String::new, |v| v.to_string()));
+            rows.push(r);
+        }
+    }
+    csv_string(&header, &rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn percent_change_follows_the_paper_definition() {
+        // Paper yaw mean: (0.0483 − 0.0083)/0.0483 = 82.8 %.
+        let c = percent_change(0.0483, 0.0083).unwrap_or(f64::NAN);
+        assert!((c - 82.8).abs() < 0.05, "{c}");
+        let ci = bootstrap(&[1.0, 1.1, 0.9, 1.0], &[0.5, 0.6, 0.4, 0.5]);
+        assert!(ci[0] > 0.0 && ci[1] < 100.0 && ci[0] <= ci[1], "{ci:?}");
+    }
+
+    #[test]
+    fn a_zero_pd_value_has_no_percent_change() {
+        // One behaviour for zero, wherever the % change is taken: undefined, never ±∞ or 0.
+        assert_eq!(percent_change(0.0, 0.0), None);
+        assert_eq!(percent_change(0.0, 1.0), None);
+        assert_eq!(percent_change(-0.0, 1.0), None);
+        assert_eq!(percent_change(1.0, 0.0), Some(100.0));
+        // Every resample of an all-zero PD column is undefined: the interval is NaN …
+        let ci = bootstrap(&[0.0; 4], &[0.5, 0.6, 0.4, 0.5]);
+        assert!(ci.iter().all(|c| c.is_nan()), "{ci:?}");
+        // … and a NaN interval gives no verdict either way (it compares false with 0).
+        assert!(!(ci[0] > 0.0) && !(ci[1] < 0.0));
+    }
+}
