@@ -5,7 +5,10 @@
 
 use quadrotor::control::{AltitudeSwitch, HybridConfig, HybridFuzzyPd, Reading};
 use quadrotor::metrics::peak_to_peak;
-use quadrotor::scenario::{ControllerKind, compare_flight};
+use quadrotor::study::{
+    ControllerKind, REACH_5CM_MAX, REACH_GAP_MAX, RMS_DIFFERENCE_MAX, TAIL_FROM,
+    TAIL_PEAK_TO_PEAK_MAX, YAW_SETTLING_RATIO_MAX, compare_flight, rms_difference,
+};
 use quadrotor::{FlightMetrics, Scenario, StateField, Trajectory};
 
 /// Peak-to-peak of x, y, z and of the distance to the goal over t ≥ `from`, m.
@@ -41,7 +44,7 @@ fn converges_yaw_faster_and_stays_similar_to_the_pd() {
     let reach_fz = fz.reach_5cm().unwrap();
     let yaw_pd = pd.yaw_settling.unwrap();
     let yaw_fz = fz.yaw_settling.unwrap();
-    let ptp = tail_peak_to_peak(&c.fuzzy, 12.0);
+    let ptp = tail_peak_to_peak(&c.fuzzy, TAIL_FROM);
     println!(
         "Simulation 1: reach 5 cm PD {reach_pd:.3} s, fuzzy {reach_fz:.3} s; reach 2 cm PD {:.3?}, fuzzy {:.3?}",
         pd.reach[0], fz.reach[0]
@@ -72,18 +75,24 @@ fn converges_yaw_faster_and_stays_similar_to_the_pd() {
     );
 
     // Converges within 5 cm by 7.1 s × 1.3 = 9.2 s, no sustained oscillation after 12 s.
-    assert!(reach_fz <= 9.2, "fuzzy reach {reach_fz}");
-    assert!(ptp.iter().all(|&p| p < 0.02), "{ptp:?}");
+    assert!(reach_fz <= REACH_5CM_MAX, "fuzzy reach {reach_fz}");
+    assert!(ptp.iter().all(|&p| p < TAIL_PEAK_TO_PEAK_MAX), "{ptp:?}");
     assert!(fz.final_distance < 0.01, "{}", fz.final_distance);
     // The paper's claim: the fuzzy yaw settles in at most half the PD's time.
-    assert!(yaw_fz <= 0.5 * yaw_pd, "yaw {yaw_fz} vs PD {yaw_pd}");
+    assert!(
+        yaw_fz <= YAW_SETTLING_RATIO_MAX * yaw_pd,
+        "yaw {yaw_fz} vs PD {yaw_pd}"
+    );
     // "x, y, z similar" (digest §8.1): reach times within 2.5 s of each other, and
     // RMS(fuzzy − PD) ≤ 0.35 m per axis. Measured with the reproduction preset: 0.315 / 0.342 /
     // 0.149 m. What remains is transient shape: the fuzzy x/y modules tilt harder early (10°
     // against 6°) and overshoot 16/20 % (digest §8.1 expects 9–20 % for this reconstruction).
-    assert!((reach_fz - reach_pd).abs() <= 2.5);
+    assert!((reach_fz - reach_pd).abs() <= REACH_GAP_MAX);
     for (axis, rms) in c.rms_difference.iter().enumerate() {
-        assert!(*rms <= 0.35, "axis {axis}: RMS difference {rms}");
+        assert!(
+            *rms <= RMS_DIFFERENCE_MAX,
+            "axis {axis}: RMS difference {rms}"
+        );
     }
     // The |z − z_d| switch: no take-off creep (z passes 5 cm in ≈ 0.2 s, as the PD does).
     assert!(creep(&c.fuzzy) < 0.5, "creep {}", creep(&c.fuzzy));
@@ -110,18 +119,6 @@ fn max_late_difference(pd: &Trajectory, fz: &Trajectory, from: f64) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// RMS over time of fuzzy − PD per axis, m.
-fn rms_difference(pd: &Trajectory, fz: &Trajectory) -> [f64; 3] {
-    let n = pd.len().min(fz.len());
-    std::array::from_fn(|a| {
-        ((0..n)
-            .map(|i| (fz.state[i].position[a] - pd.state[i].position[a]).powi(2))
-            .sum::<f64>()
-            / n as f64)
-            .sqrt()
-    })
-}
-
 #[test]
 fn literal_height_switch_records_the_take_off_creep() {
     // The literal reading of the paper (paper_symmetric: altitude switch on z < 0.05 m,
@@ -144,7 +141,7 @@ fn literal_height_switch_records_the_take_off_creep() {
     );
     let rms = rms_difference(&pd, &fz);
     let (reach_pd, reach_fz) = (mp.reach_5cm().unwrap(), mf.reach_5cm().unwrap());
-    let ptp = tail_peak_to_peak(&fz, 12.0);
+    let ptp = tail_peak_to_peak(&fz, TAIL_FROM);
     let late = max_late_difference(&pd, &fz, 10.0);
     println!(
         "paper_symmetric (z < 0.05 m, 20°): RMS {rms:.3?} m, reach 5 cm {reach_fz:.3} s, creep {:.3} s, yaw settling {:.3?} s, after 10 s {late:.4} m",
@@ -153,13 +150,13 @@ fn literal_height_switch_records_the_take_off_creep() {
     );
     assert!(rms.iter().all(|r| *r <= 0.42), "{rms:?}");
     assert!(
-        rms[2] > 0.35,
+        rms[2] > RMS_DIFFERENCE_MAX,
         "z RMS {}: the creep deviation went away",
         rms[2]
     );
     assert!((1.0..1.3).contains(&creep(&fz)), "creep {}", creep(&fz));
-    assert!(reach_fz <= 9.2 && (reach_fz - reach_pd).abs() <= 2.5);
-    assert!(ptp.iter().all(|&p| p < 0.02), "{ptp:?}");
+    assert!(reach_fz <= REACH_5CM_MAX && (reach_fz - reach_pd).abs() <= REACH_GAP_MAX);
+    assert!(ptp.iter().all(|&p| p < TAIL_PEAK_TO_PEAK_MAX), "{ptp:?}");
     assert!(mf.yaw_settling.unwrap() <= 0.5 * mp.yaw_settling.unwrap());
     assert!(late < 0.01, "late difference {late}");
 }
@@ -199,7 +196,7 @@ fn sweep_of_the_two_unspecified_knobs() {
         if switch == AltitudeSwitch::Height {
             continue;
         }
-        assert_eq!(rms.iter().all(|r| *r <= 0.35), deg <= 16.0);
+        assert_eq!(rms.iter().all(|r| *r <= RMS_DIFFERENCE_MAX), deg <= 16.0);
     }
     // The literal switch keeps RMS z at 0.40 m whatever φ_max (the creep dominates).
     for deg in [10.0, 15.0] {

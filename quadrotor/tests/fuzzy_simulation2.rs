@@ -3,7 +3,7 @@
 // Helpers outside #[test] fns may unwrap too: a failure is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use quadrotor::scenario::{Table4, Verdict, table4};
+use quadrotor::study::{FINAL_DISTANCE_MAX_A, FINAL_DISTANCE_MAX_B, Table4, Verdict, table4};
 use quadrotor::{NoiseReading, Scenario};
 
 const SEEDS: u64 = 20;
@@ -47,7 +47,10 @@ fn print(t: &Table4) {
 
 #[test]
 fn both_reach_the_goal_and_table_4_is_produced_for_both_readings() {
-    for (reading, tol) in [(NoiseReading::A, 0.20), (NoiseReading::B, 0.02)] {
+    for (reading, tol) in [
+        (NoiseReading::A, FINAL_DISTANCE_MAX_A),
+        (NoiseReading::B, FINAL_DISTANCE_MAX_B),
+    ] {
         let t = table4(&Scenario::simulation2(reading), SEEDS).unwrap();
         print(&t);
         assert_eq!(t.rows.len(), 6);

@@ -4,7 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use quadrotor::StandScenario;
-use quadrotor::scenario::compare_stand;
+use quadrotor::study::{STAND_RECOVERY_MAX, compare_stand};
 
 #[test]
 fn experiment_2_meets_the_step_thresholds() {
@@ -67,7 +67,7 @@ fn experiment_4_fuzzy_recovers_from_every_pulse_within_2_s() {
             f.recovery
         );
         assert!(f.peak > 0.5, "the pulse must be visible: {f:?}");
-        assert!(f.recovery.is_some_and(|r| r <= 2.0), "{f:?}");
+        assert!(f.recovery.is_some_and(|r| r <= STAND_RECOVERY_MAX), "{f:?}");
     }
     println!(
         "IAE over [3, 14] s: PD {:.3} deg s, fuzzy {:.3} deg s",

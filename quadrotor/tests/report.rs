@@ -9,10 +9,13 @@ use std::path::PathBuf;
 use quadrotor::control::{HybridFuzzyPd, Module};
 use quadrotor::metrics::MeanStd;
 use quadrotor::report::{
-    self, Better, LineStyle, Summary, SurfaceAxes, TRAJECTORY_COLUMNS, Table, flight_figure,
-    membership_figure, parse_median, percent_change, stand_figure, student_t_975, table4_table,
+    self, LineStyle, Summary, SurfaceAxes, TRAJECTORY_COLUMNS, Table, flight_figure,
+    membership_figure, stand_figure, student_t_975,
 };
-use quadrotor::scenario::{PAPER_TABLE4, Table4, Table4Row, Verdict, table4};
+use quadrotor::study::{
+    self, Better, TABLE4, Table4, Table4Row, Verdict, parse_median, percent_change, table4,
+    table4_table,
+};
 use quadrotor::{NoiseReading, PdController, QuadrotorParams, Scenario, StandPd, StandScenario};
 
 /// A fresh folder under the target directory's temp space for this test.
@@ -206,7 +209,8 @@ fn surface_rejects_bad_scales_instead_of_panicking() {
 fn percent_change_reproduces_the_papers_table4_column() {
     // (|PD| − |Fz|)/|PD|·100 on the paper's own numbers: 47.1, 3.9, 84.7, 4.3, 82.8, 52.3 (the
     // last is printed 52.2).
-    for (label, _, _, p) in PAPER_TABLE4 {
+    for e in TABLE4 {
+        let (label, p) = (e.label, e.paper);
         let c = percent_change(p.pd, p.fuzzy).unwrap();
         assert!((c - p.change).abs() < 0.15, "{label}: {c} vs {}", p.change);
     }
@@ -247,7 +251,8 @@ fn summary_and_student_t_interval_by_hand() {
 }
 
 fn row(index: usize, pd: f64, fuzzy: f64, ci: [f64; 2], verdict: Verdict) -> Table4Row {
-    let (label, field, statistic, paper) = PAPER_TABLE4[index];
+    let e = TABLE4[index];
+    let (label, field, statistic, paper) = (e.label, e.field, e.statistic, e.paper);
     Table4Row {
         label,
         field,
@@ -373,11 +378,11 @@ fn criterion_medians_are_read_from_estimates_json() {
     std::fs::create_dir_all(&bench).unwrap();
     std::fs::write(bench.join("estimates.json"), json).unwrap();
     assert_eq!(
-        report::criterion_median_ns(&dir, "quadrotor", "pd_update"),
+        study::criterion_median_ns(&dir, "quadrotor", "pd_update"),
         Some(8938.25)
     );
     assert_eq!(
-        report::criterion_median_ns(&dir, "quadrotor", "missing"),
+        study::criterion_median_ns(&dir, "quadrotor", "missing"),
         None
     );
     std::fs::remove_dir_all(dir).unwrap();

@@ -4,6 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use quadrotor::metrics::mean_std;
+use quadrotor::study::{FINAL_DISTANCE_MAX_A, FINAL_DISTANCE_MAX_B};
 use quadrotor::{FlightMetrics, NoiseReading, PdController, Scenario};
 
 #[test]
@@ -37,7 +38,7 @@ fn yaw_statistics_match_table_4_over_20_seeds() {
         fin.std,
         finals.iter().copied().fold(0.0, f64::max)
     );
-    assert!(fin.mean < 0.2, "{finals:?}");
+    assert!(fin.mean < FINAL_DISTANCE_MAX_A, "{finals:?}");
 }
 
 #[test]
@@ -45,7 +46,11 @@ fn reading_b_and_noise_free_reach_the_goal() {
     let s = Scenario::simulation2(NoiseReading::B);
     let mut pd = PdController::paper_symmetric(&s.params).unwrap();
     let m = FlightMetrics::from_trajectory(&s.run(&mut pd).unwrap());
-    assert!(m.final_distance < 0.02, "{}", m.final_distance);
+    assert!(
+        m.final_distance < FINAL_DISTANCE_MAX_B,
+        "{}",
+        m.final_distance
+    );
     let mut clean = Scenario::simulation2(NoiseReading::A);
     clean.sensor.noise = None;
     let m = FlightMetrics::from_trajectory(&clean.run(&mut pd).unwrap());

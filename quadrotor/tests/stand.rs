@@ -3,6 +3,7 @@
 // Helpers outside #[test] fns may unwrap too: a failure is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+use quadrotor::study::STAND_RECOVERY_MAX;
 use quadrotor::{StandMetrics, StandPd, StandScenario};
 
 fn run(s: &StandScenario) -> StandMetrics {
@@ -40,7 +41,7 @@ fn experiment_4_pd_recovers_from_every_pulse() {
     assert_eq!(m.disturbances.len(), 3);
     for d in &m.disturbances {
         assert!(d.peak > 0.5, "the pulse must be visible: {d:?}");
-        assert!(d.recovery.is_some_and(|r| r <= 2.0), "{d:?}");
+        assert!(d.recovery.is_some_and(|r| r <= STAND_RECOVERY_MAX), "{d:?}");
     }
     assert!(m.disturbance_iae > 0.0);
     assert!(m.final_error < 1.0);

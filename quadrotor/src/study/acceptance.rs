@@ -26,7 +26,8 @@ pub const REACH_GAP_MAX: f64 = 2.5;
 pub const FINAL_DISTANCE_MAX_A: f64 = 0.2;
 /// Simulation 2 (b): final distance to the goal below this, m.
 pub const FINAL_DISTANCE_MAX_B: f64 = 0.02;
-/// Stand experiment 4: the fuzzy recovers to ±5 % after each pulse within this, s.
+/// Stand experiment 4: recovery to ±5 % (±2.5°) after each pulse within this, s (the digest
+/// asks it of the fuzzy; the PD meets it too).
 pub const STAND_RECOVERY_MAX: f64 = 2.0;
 
 /// Whether every axis of an RMS difference is within [`RMS_DIFFERENCE_MAX`].

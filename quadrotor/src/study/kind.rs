@@ -37,6 +37,23 @@ pub enum ControllerKind {
     FuzzyLiteral,
 }
 
+type FlightFactory = fn(&QuadrotorParams) -> Result<Box<dyn Controller>, Error>;
+type StandFactory = fn(f64) -> Result<Box<dyn Controller>, Error>;
+
+/// Everything the study needs to know about one kind: the registry entry.
+struct Preset {
+    label: &'static str,
+    file_tag: &'static str,
+    style: LineStyle,
+    hybrid: Option<fn() -> HybridConfig>,
+    flight: FlightFactory,
+    stand: Option<StandFactory>,
+}
+
+fn boxed<C: Controller + 'static>(c: C) -> Box<dyn Controller> {
+    Box::new(c)
+}
+
 impl ControllerKind {
     /// The two kinds the reproduction compares, PD first.
     pub const ALL: [Self; 2] = [Self::Pd, Self::Fuzzy];
@@ -44,48 +61,76 @@ impl ControllerKind {
     /// The three hybrid presets, the compared one first.
     pub const HYBRID_PRESETS: [Self; 3] = [Self::Fuzzy, Self::FuzzySymmetric, Self::FuzzyLiteral];
 
+    /// The registry: one entry per kind (adding a controller preset is a variant and an entry).
+    fn preset(self) -> Preset {
+        let pd = LineStyle::PD;
+        let fz = LineStyle::FUZZY;
+        match self {
+            Self::Pd => Preset {
+                label: "PD",
+                file_tag: "pd",
+                style: pd,
+                hybrid: None,
+                flight: |p| Ok(boxed(PdController::paper_symmetric(p)?)),
+                stand: Some(|u4| Ok(boxed(StandPd::experiment1(u4)?))),
+            },
+            Self::Fuzzy => Preset {
+                label: "Fuzzy",
+                file_tag: "fuzzy",
+                style: fz,
+                hybrid: Some(HybridConfig::reproduction),
+                flight: |p| Ok(boxed(HybridFuzzyPd::reproduction(p)?)),
+                stand: Some(|u4| Ok(boxed(StandFuzzy::experiment2(u4)?))),
+            },
+            Self::PdLiteral => Preset {
+                label: "PD (paper_literal)",
+                file_tag: "pd_literal",
+                style: pd,
+                hybrid: None,
+                flight: |p| Ok(boxed(PdController::paper_literal(p)?)),
+                stand: None,
+            },
+            Self::FuzzySymmetric => Preset {
+                label: "paper_symmetric",
+                file_tag: "fuzzy_symmetric",
+                style: fz,
+                hybrid: Some(HybridConfig::paper_symmetric),
+                flight: |p| Ok(boxed(HybridFuzzyPd::paper_symmetric(p)?)),
+                stand: None,
+            },
+            Self::FuzzyLiteral => Preset {
+                label: "paper_literal",
+                file_tag: "fuzzy_literal",
+                style: fz,
+                hybrid: Some(HybridConfig::paper_literal),
+                flight: |p| Ok(boxed(HybridFuzzyPd::paper_literal(p)?)),
+                stand: None,
+            },
+        }
+    }
+
     /// `"PD"` or `"Fuzzy"` (the literal presets: their preset name).
     #[must_use]
     pub fn label(self) -> &'static str {
-        match self {
-            Self::Pd => "PD",
-            Self::Fuzzy => "Fuzzy",
-            Self::PdLiteral => "PD (paper_literal)",
-            Self::FuzzySymmetric => "paper_symmetric",
-            Self::FuzzyLiteral => "paper_literal",
-        }
+        self.preset().label
     }
 
     /// The file-name tag of the kind's trajectories: `pd`, `fuzzy`, ….
     #[must_use]
     pub fn file_tag(self) -> &'static str {
-        match self {
-            Self::Pd => "pd",
-            Self::Fuzzy => "fuzzy",
-            Self::PdLiteral => "pd_literal",
-            Self::FuzzySymmetric => "fuzzy_symmetric",
-            Self::FuzzyLiteral => "fuzzy_literal",
-        }
+        self.preset().file_tag
     }
 
     /// The line style of the kind in figures: PD dashed, fuzzy solid (as the paper draws them).
     #[must_use]
     pub fn style(self) -> LineStyle {
-        match self {
-            Self::Pd | Self::PdLiteral => LineStyle::PD,
-            _ => LineStyle::FUZZY,
-        }
+        self.preset().style
     }
 
     /// The hybrid configuration of a fuzzy kind (`None` for the PD kinds).
     #[must_use]
     pub fn hybrid_config(self) -> Option<HybridConfig> {
-        match self {
-            Self::Fuzzy => Some(HybridConfig::reproduction()),
-            Self::FuzzySymmetric => Some(HybridConfig::paper_symmetric()),
-            Self::FuzzyLiteral => Some(HybridConfig::paper_literal()),
-            Self::Pd | Self::PdLiteral => None,
-        }
+        self.preset().hybrid.map(|f| f())
     }
 
     /// The free-flight controller of this kind for `params`.
@@ -93,13 +138,7 @@ impl ControllerKind {
     /// # Errors
     /// As [`PdController::new`] / [`HybridFuzzyPd::new`].
     pub fn flight_controller(self, params: &QuadrotorParams) -> Result<Box<dyn Controller>, Error> {
-        Ok(match self {
-            Self::Pd => Box::new(PdController::paper_symmetric(params)?),
-            Self::PdLiteral => Box::new(PdController::paper_literal(params)?),
-            Self::Fuzzy => Box::new(HybridFuzzyPd::reproduction(params)?),
-            Self::FuzzySymmetric => Box::new(HybridFuzzyPd::paper_symmetric(params)?),
-            Self::FuzzyLiteral => Box::new(HybridFuzzyPd::paper_literal(params)?),
-        })
+        (self.preset().flight)(params)
     }
 
     /// The test-stand controller of this kind for a stand with authority `u4_max` (N m).
@@ -108,17 +147,12 @@ impl ControllerKind {
     /// As [`StandPd::new`] / [`StandFuzzy::new`]; [`Error::InvalidParameter`] for a kind
     /// without a test-stand preset.
     pub fn stand_controller(self, u4_max: f64) -> Result<Box<dyn Controller>, Error> {
-        Ok(match self {
-            Self::Pd => Box::new(StandPd::experiment1(u4_max)?),
-            Self::Fuzzy => Box::new(StandFuzzy::experiment2(u4_max)?),
-            _ => {
-                return Err(Error::InvalidParameter {
-                    name: "controller",
-                    value: u4_max,
-                    reason: "the test stand has only the PD and fuzzy presets",
-                });
-            }
-        })
+        let stand = self.preset().stand.ok_or(Error::InvalidParameter {
+            name: "controller",
+            value: u4_max,
+            reason: "the test stand has only the PD and fuzzy presets",
+        })?;
+        stand(u4_max)
     }
 }
 

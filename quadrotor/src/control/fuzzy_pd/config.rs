@@ -218,7 +218,7 @@ impl HybridConfig {
     /// keeps the reach time near the paper's 7.1 s. [`paper_symmetric`](Self::paper_symmetric)
     /// and [`paper_literal`](Self::paper_literal) keep the literal reading (z < 0.05 m, 20°).
     ///
-    /// [`ControllerKind::Fuzzy`]: crate::scenario::ControllerKind::Fuzzy
+    /// [`ControllerKind::Fuzzy`]: crate::study::ControllerKind::Fuzzy
     #[must_use]
     pub fn reproduction() -> Self {
         Self {

@@ -88,7 +88,7 @@ impl HybridFuzzyPd {
     /// # Errors
     /// As [`HybridFuzzyPd::new`].
     ///
-    /// [`ControllerKind::Fuzzy`]: crate::scenario::ControllerKind::Fuzzy
+    /// [`ControllerKind::Fuzzy`]: crate::study::ControllerKind::Fuzzy
     pub fn reproduction(params: &QuadrotorParams) -> Result<Self, Error> {
         Self::new(HybridConfig::reproduction(), params, "Fuzzy (reproduction)")
     }

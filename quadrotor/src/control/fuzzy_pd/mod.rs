@@ -4,7 +4,7 @@
 //!
 //! ```
 //! use quadrotor::control::{HybridFuzzyPd, Module};
-//! use quadrotor::scenario::ControllerKind;
+//! use quadrotor::study::ControllerKind;
 //! use quadrotor::{FlightMetrics, Scenario};
 //! # fn main() -> Result<(), quadrotor::Error> {
 //! let mut scenario = Scenario::simulation1();
@@ -24,9 +24,9 @@
 //! ```
 //!
 //! Whole-scenario helpers (PD vs fuzzy comparisons, Table 4 over seeds) are in
-//! [`crate::scenario`]: [`ControllerKind`](crate::scenario::ControllerKind),
-//! [`compare_flight`](crate::scenario::compare_flight),
-//! [`compare_stand`](crate::scenario::compare_stand) and [`table4`](crate::scenario::table4).
+//! [`crate::study`]: [`ControllerKind`](crate::study::ControllerKind),
+//! [`compare_flight`](crate::study::compare_flight),
+//! [`compare_stand`](crate::study::compare_stand) and [`table4`](crate::study::table4).
 //!
 //! # Structure
 //!
