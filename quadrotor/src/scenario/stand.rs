@@ -144,7 +144,7 @@ impl StandScenario {
         super::io::to_string(self)
     }
 
-    /// Runs the experiment. The controller sees a [`State`] whose yaw and yaw rate are the
+    /// Runs the experiment. The controller sees a [`State`](crate::State) whose yaw and yaw rate are the
     /// stand's (everything else zero) and returns U4 in N m (clamped to ±U4,max here).
     ///
     /// # Errors

@@ -51,6 +51,18 @@ pub enum Verdict {
 }
 
 impl Verdict {
+    /// The verdict of a 95 % interval of the % change (NaN bounds: inconclusive).
+    #[must_use]
+    pub fn of(ci: [f64; 2]) -> Self {
+        if ci[0] > 0.0 {
+            Self::Holds
+        } else if ci[1] < 0.0 {
+            Self::Contradicted
+        } else {
+            Self::Inconclusive
+        }
+    }
+
     /// `yes`, `no (PD better)` or `inconclusive`.
     #[must_use]
     pub fn text(self) -> &'static str {
@@ -156,13 +168,7 @@ pub fn table4(scenario: &Scenario, seeds: u64) -> Result<Table4, Error> {
                 let change =
                     percent_change(mean_std(&pd).mean, mean_std(&fz).mean).unwrap_or(f64::NAN);
                 let change_ci = bootstrap(&pd, &fz);
-                let verdict = if change_ci[0] > 0.0 {
-                    Verdict::Holds
-                } else if change_ci[1] < 0.0 {
-                    Verdict::Contradicted
-                } else {
-                    Verdict::Inconclusive
-                };
+                let verdict = Verdict::of(change_ci);
                 Table4Row {
                     label: entry.label,
                     field,
@@ -347,7 +353,9 @@ mod tests {
         // Every resample of an all-zero PD column is undefined: the interval is NaN …
         let ci = bootstrap(&[0.0; 4], &[0.5, 0.6, 0.4, 0.5]);
         assert!(ci.iter().all(|c| c.is_nan()), "{ci:?}");
-        // … and a NaN interval gives no verdict either way (it compares false with 0).
-        assert!(!(ci[0] > 0.0) && !(ci[1] < 0.0));
+        // … and a NaN interval gives no verdict either way.
+        assert_eq!(Verdict::of(ci), Verdict::Inconclusive);
+        assert_eq!(Verdict::of([1.0, 2.0]), Verdict::Holds);
+        assert_eq!(Verdict::of([-2.0, -1.0]), Verdict::Contradicted);
     }
 }

@@ -99,7 +99,7 @@ pub enum AltitudeSwitch {
     Error,
 }
 
-/// Parameters of [`HybridFuzzyPd`] (Erginer & Altuğ Table 3 fuzzy column; digest §5.2–5.5).
+/// Parameters of [`HybridFuzzyPd`](crate::HybridFuzzyPd) (Erginer & Altuğ Table 3 fuzzy column; digest §5.2–5.5).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct HybridConfig {

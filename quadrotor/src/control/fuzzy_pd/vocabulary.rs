@@ -77,7 +77,8 @@ pub enum Module {
 }
 
 impl Module {
-    /// The six modules, in the order of [`RuleTexts`] and [`HybridFuzzyPd::last_outputs`].
+    /// The six modules, in the order of [`RuleTexts`](crate::RuleTexts) and
+    /// [`HybridFuzzyPd::last_outputs`](crate::HybridFuzzyPd::last_outputs).
     pub const ALL: [Self; 6] = [
         Self::Altitude,
         Self::Yaw,
