@@ -248,3 +248,92 @@ where
         failure.map_or(Ok(next), Err)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::StandPd;
+    use crate::integrate::Rk4;
+    use crate::model::{StandConfig, StandInput};
+    use crate::sense::Perfect;
+
+    /// The stand's torque straight through, without a stateless form.
+    struct Direct;
+
+    impl Actuate for Direct {
+        type Input = StandInput;
+        fn apply(&mut self, c: &Command, _t: f64, _dt: f64) -> Actuated<StandInput> {
+            Actuated {
+                input: StandInput {
+                    torque: c.u4,
+                    disturbance: 0.0,
+                },
+                speeds: [0.0; 4],
+                saturated: false,
+            }
+        }
+    }
+
+    fn sim(continuous: bool) -> Simulation<StandDynamics, Rk4, Perfect, Direct> {
+        Simulation {
+            dynamics: StandDynamics {
+                config: StandConfig::default(),
+            },
+            integrator: Rk4,
+            sensor: Perfect,
+            actuator: Direct,
+            timing: Timing {
+                dt: 0.001,
+                steps: 100,
+                control_every: 1,
+                control_dt: 0.001,
+                record_every: 10,
+                continuous,
+            },
+        }
+    }
+
+    #[test]
+    fn records_every_nth_step_and_moves_the_plant() {
+        let mut pd = StandPd::experiment1(0.153).unwrap();
+        let sp = Setpoint::hold(nalgebra::Vector3::zeros(), 0.5);
+        let traj = sim(false)
+            .run("t", SVector::<f64, 3>::zeros(), &sp, &mut pd)
+            .unwrap();
+        assert_eq!(traj.len(), 11);
+        assert!((traj.t[10] - 0.1).abs() < 1e-12);
+        assert!(
+            traj.state[10].attitude.z > 0.0,
+            "the yaw moved towards 0.5 rad"
+        );
+    }
+
+    #[test]
+    fn continuous_control_needs_a_stateless_actuator() {
+        let mut pd = StandPd::experiment1(0.153).unwrap();
+        let sp = Setpoint::hold(nalgebra::Vector3::zeros(), 0.5);
+        let e = sim(true)
+            .run("t", SVector::<f64, 3>::zeros(), &sp, &mut pd)
+            .unwrap_err();
+        assert!(
+            matches!(
+                e,
+                Error::InvalidParameter {
+                    name: "control",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_non_finite_start_is_reported_at_t0() {
+        let mut pd = StandPd::experiment1(0.153).unwrap();
+        let x = SVector::<f64, 3>::new(f64::NAN, 0.0, 0.0);
+        let e = sim(false)
+            .run("t", x, &Setpoint::default(), &mut pd)
+            .unwrap_err();
+        assert!(matches!(e, Error::Diverged { t, .. } if t == 0.0), "{e}");
+    }
+}
