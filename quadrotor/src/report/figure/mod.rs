@@ -5,8 +5,11 @@
 //! |---|---|---|
 //! | [`flight_figure`] | x, y, z (m) and φ, θ, ψ (deg) against t | Figs. 5, 6 |
 //! | [`stand_figure`] | yaw (deg), yaw rate (deg/s) (and U4) against t, pulses shaded | Figs. 10–14 |
-//! | [`surface_svg`] | control surface of a fuzzy module as a heat map with a colour bar | Fig. 2 modules |
+//! | [`surface_figure`], [`surface_svg`] | control surface of a fuzzy module as a [`HeatMap`] panel with a colour bar | Fig. 2 modules |
 //! | [`membership_figure`] | input and output membership functions of a fuzzy module | Figs. 3, 4 |
+//!
+//! A [`Figure`] is plain data (`model.rs`: panels of [`PanelKind::Lines`] or
+//! [`PanelKind::HeatMap`]); `backend.rs` draws it; `flight.rs` and `fuzzy.rs` build the figures.
 
 mod backend;
 mod flight;
