@@ -240,7 +240,7 @@ fn all_zero_is_none_for_every_kind() {
 
 #[test]
 fn matlab_bisector_at_the_paper_resolution_is_quantised() {
-    // MATLAB's 101-point bisector moves in steps of 0.02 on [−1, 1] (paper digest §5.3);
+    // MATLAB's 101-point bisector moves in steps of 0.02 on [−1, 1] (docs/PAPER.md §5.3);
     // the continuous one does not.
     let g = grid(-1.0, 1.0, 101);
     let s = sample(&g, |x| trapezoid(x, -0.2, 0.13, 0.13, 0.5));

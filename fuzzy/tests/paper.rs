@@ -1,7 +1,7 @@
 //! The paper's fuzzy PD controller (Erginer & Altuğ, Table 1 with the erratum, reconstructed
 //! Table 2): golden values, exact odd symmetry, and continuity with a derived bound.
 //!
-//! Golden values come from the digest `shared/paper/README.md` §5.3, computed there with an
+//! Golden values come from docs/PAPER.md §5.3, computed there with an
 //! independent reference implementation (bisector on 1001 samples; MATLAB's snapped bisector
 //! on 101 samples in brackets).
 
@@ -39,7 +39,7 @@ fn centroid() -> Engine {
     .unwrap()
 }
 
-/// (e, de, bisector at 1001 samples, MATLAB bisector at 101 samples), digest §5.3.
+/// (e, de, bisector at 1001 samples, MATLAB bisector at 101 samples), docs/PAPER.md §5.3.
 const GOLDEN: [(f64, f64, f64, f64); 9] = [
     (0.0, 0.0, 0.0, 0.0),
     (0.05, 0.0, 0.158, 0.160),
@@ -53,18 +53,18 @@ const GOLDEN: [(f64, f64, f64, f64); 9] = [
 ];
 
 #[test]
-fn golden_values_of_the_digest() {
+fn golden_values_of_paper_md() {
     let (fine, coarse) = (paper::engine().unwrap(), matlab());
     for (e, de, want, want_matlab) in GOLDEN {
         let got = f(&fine, e, de);
         assert!(
             (got - want).abs() <= 0.01,
-            "f({e}, {de}) = {got}, digest {want}"
+            "f({e}, {de}) = {got}, docs/PAPER.md {want}"
         );
         let got = f(&coarse, e, de);
         assert!(
             (got - want_matlab).abs() <= 0.01,
-            "MATLAB profile f({e}, {de}) = {got}, digest [{want_matlab}]"
+            "MATLAB profile f({e}, {de}) = {got}, docs/PAPER.md [{want_matlab}]"
         );
     }
     // f(0.01, 0) = 0.020 is on the steep slope near zero (slope ≈ 2–3): only the fine grid.
@@ -86,13 +86,13 @@ fn the_one_rule_the_paper_states_holds() {
 }
 
 #[test]
-fn centroid_values_of_the_digest() {
+fn centroid_values_of_paper_md() {
     let engine = centroid();
     for (e, de, want) in [(0.05, 0.0, 0.0965), (1.0, 0.0, 0.482), (1.0, 1.0, 0.8395)] {
         let got = f(&engine, e, de);
         assert!(
             (got - want).abs() <= 0.01,
-            "centroid f({e}, {de}) = {got}, digest {want}"
+            "centroid f({e}, {de}) = {got}, docs/PAPER.md {want}"
         );
     }
 }

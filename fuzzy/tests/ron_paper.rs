@@ -52,7 +52,8 @@ fn paper_file_numbers_carry_their_source() {
         {
             continue;
         }
-        let cites = |l: &str| l.contains("Erginer & Altuğ, Table 1") || l.contains("digest §5.3");
+        let cites =
+            |l: &str| l.contains("Erginer & Altuğ, Table 1") || l.contains("docs/PAPER.md §5.3");
         let previous = i.checked_sub(1).map(|j| lines[j]).unwrap_or("");
         assert!(
             cites(line) || (previous.trim_start().starts_with("//") && cites(previous)),

@@ -72,7 +72,7 @@ impl Integrator for Rk4 {
 pub enum IntegratorKind {
     /// [`Euler`].
     Euler,
-    /// [`Rk4`] (default, digest §7).
+    /// [`Rk4`] (default, docs/PAPER.md §7).
     #[default]
     Rk4,
 }

@@ -1,7 +1,7 @@
 //! Quadrotor model, integrators, sensing, PD control, scenarios and metrics: a reproduction of
 //! B. Erginer & E. Altuğ, *Design and Implementation of a Hybrid Fuzzy Logic Controller for a
-//! Quadrotor VTOL Vehicle* (IJCAS), with the errata of the shared digest applied
-//! (`shared/paper/README.md`; section numbers "digest §n" below refer to it).
+//! Quadrotor VTOL Vehicle* (IJCAS), with the errata of docs/PAPER.md applied
+//! (section numbers "docs/PAPER.md §n" below refer to it).
 //!
 //! # Quick start
 //!

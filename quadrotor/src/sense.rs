@@ -3,7 +3,7 @@
 //! | sensor | behaviour |
 //! |---|---|
 //! | [`Perfect`] | measured = true state |
-//! | [`Noisy`] | seeded Gaussian noise on chosen fields, held for `hold` s (Simulink Random Number, digest §8.2), then an optional pure delay |
+//! | [`Noisy`] | seeded Gaussian noise on chosen fields, held for `hold` s (Simulink Random Number, docs/PAPER.md §8.2), then an optional pure delay |
 
 use std::collections::VecDeque;
 
@@ -33,25 +33,25 @@ impl Sensor for Perfect {
     }
 }
 
-/// Gaussian measurement noise, as a Simulink Random Number block (digest §2 "§4" row, §8.2).
+/// Gaussian measurement noise, as a Simulink Random Number block (docs/PAPER.md §2 "paper Section 4" row, §8.2).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct NoiseConfig {
     /// Fields the noise is added to (Simulation 2: roll, pitch, yaw; rates stay noise-free).
     pub fields: Vec<StateField>,
     /// Variance of each sample in the field's unit squared (rad² for angles), as the Simulink
-    /// block's "Variance" parameter. Reading (a): 0.001 rad²; reading (b): 0.001 deg² (digest §8.2).
+    /// block's "Variance" parameter. Reading (a): 0.001 rad²; reading (b): 0.001 deg² (docs/PAPER.md §8.2).
     pub variance: f64,
     /// Sample (hold) time, s: a new sample is drawn every `hold` seconds and held in between.
-    /// Simulink's default 0.1 s (digest §8.2).
+    /// Simulink's default 0.1 s (docs/PAPER.md §8.2).
     pub hold: f64,
 }
 
 impl NoiseConfig {
-    /// Noise reading (a) of digest §8.2: variance 0.001 rad² (σ = 0.0316 rad) on φ, θ, ψ, held 0.1 s.
+    /// Noise reading (a) of docs/PAPER.md §8.2: variance 0.001 rad² (σ = 0.0316 rad) on φ, θ, ψ, held 0.1 s.
     #[must_use]
     pub fn reading_a() -> Self {
-        // Erginer & Altuğ §4: "0° mean and 0.001° variance", read as rad² (digest §8.2 (a)).
+        // Erginer & Altuğ §4: "0° mean and 0.001° variance", read as rad² (docs/PAPER.md §8.2 (a)).
         Self {
             fields: attitude_fields(),
             variance: 0.001,
@@ -59,7 +59,7 @@ impl NoiseConfig {
         }
     }
 
-    /// Noise reading (b) of digest §8.2: variance 0.001 deg² (σ = 0.0316° = 5.5e-4 rad).
+    /// Noise reading (b) of docs/PAPER.md §8.2: variance 0.001 deg² (σ = 0.0316° = 5.5e-4 rad).
     #[must_use]
     pub fn reading_b() -> Self {
         let deg = std::f64::consts::PI / 180.0;
@@ -120,7 +120,7 @@ impl<T: Copy> DelayLine<T> {
     }
 }
 
-/// Seeded noise with a hold time and an optional delay (digest §8.2).
+/// Seeded noise with a hold time and an optional delay (docs/PAPER.md §8.2).
 #[derive(Debug, Clone)]
 pub struct Noisy {
     noise: Option<NoiseConfig>,

@@ -1,4 +1,4 @@
-//! Hybrid fuzzy PD on Simulation 1 against the PD (digest §8.1 acceptance for the hybrid).
+//! Hybrid fuzzy PD on Simulation 1 against the PD (docs/PAPER.md §8.1 acceptance for the hybrid).
 
 // Helpers outside #[test] fns may unwrap too: a failure is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -83,10 +83,10 @@ fn converges_yaw_faster_and_stays_similar_to_the_pd() {
         yaw_fz <= YAW_SETTLING_RATIO_MAX * yaw_pd,
         "yaw {yaw_fz} vs PD {yaw_pd}"
     );
-    // "x, y, z similar" (digest §8.1): reach times within 2.5 s of each other, and
+    // "x, y, z similar" (docs/PAPER.md §8.1): reach times within 2.5 s of each other, and
     // RMS(fuzzy − PD) ≤ 0.35 m per axis. Measured with the reproduction preset: 0.315 / 0.342 /
     // 0.149 m. What remains is transient shape: the fuzzy x/y modules tilt harder early (10°
-    // against 6°) and overshoot 16/20 % (digest §8.1 expects 9–20 % for this reconstruction).
+    // against 6°) and overshoot 16/20 % (docs/PAPER.md §8.1 expects 9–20 % for this reconstruction).
     assert!((reach_fz - reach_pd).abs() <= REACH_GAP_MAX);
     for (axis, rms) in c.rms_difference.iter().enumerate() {
         assert!(
@@ -126,7 +126,7 @@ fn literal_height_switch_records_the_take_off_creep() {
     // Measured: RMS(fuzzy − PD) 0.365 / 0.388 / 0.400 m, reach 5 cm 6.72 s, creep 1.14 s.
     // The whole difference is transient shape, not oscillation or offset. z: the near-ground
     // rule base (scales 20, 20 below z = 0.05 m) holds the climb at ≈ 0.04 m/s for 1.14 s, and
-    // then the altitude module limits |ż| to ≈ 0.6 m/s (digest §5.3); the PD z is a linear
+    // then the altitude module limits |ż| to ≈ 0.6 m/s (docs/PAPER.md §5.3); the PD z is a linear
     // ζ = 0.707 loop that reaches 2 m in ≈ 3 s. x, y: 12° of tilt against 6°, overshoot 15/20 %.
     // Bounded loosely (0.42 m) so that a regression shows; the 0.35 m target is met by the
     // reproduction preset (test above).
@@ -223,7 +223,7 @@ fn sweep_of_the_two_unspecified_knobs() {
 #[test]
 fn reading_a_and_the_literal_preset_run() {
     // Recorded, not accepted: reading A with the fuzzy-column outer gains is lightly damped
-    // (digest §5.2: 45–60 % overshoot) and the literal pitch scale (10, 3) slows x.
+    // (docs/PAPER.md §5.2: 45–60 % overshoot) and the literal pitch scale (10, 3) slows x.
     let s = Scenario::simulation1();
     for (name, cfg) in [
         (

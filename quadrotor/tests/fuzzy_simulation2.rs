@@ -1,4 +1,4 @@
-//! Both controllers on Simulation 2 over 20 seeds and both noise readings; Table 4 (digest §8.2).
+//! Both controllers on Simulation 2 over 20 seeds and both noise readings; Table 4 (docs/PAPER.md §8.2).
 
 // Helpers outside #[test] fns may unwrap too: a failure is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -75,7 +75,7 @@ fn both_reach_the_goal_and_table_4_is_produced_for_both_readings() {
                 "{r:?}"
             );
         }
-        // The one Table-4 claim the digest expects to reproduce robustly (§8.2, prototype
+        // The one Table-4 claim docs/PAPER.md expects to reproduce robustly (§8.2, prototype
         // −53 % / −41 %): the fuzzy yaw mean and std are below the PD's. The other rows are
         // recorded (printed above) and judged in the report, not asserted.
         for r in &t.rows[4..6] {

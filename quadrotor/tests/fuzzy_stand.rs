@@ -1,4 +1,4 @@
-//! Fuzzy yaw controller on the test stand, experiments 2–4, against the PD (digest §8.3).
+//! Fuzzy yaw controller on the test stand, experiments 2–4, against the PD (docs/PAPER.md §8.3).
 
 // Helpers outside #[test] fns may unwrap too: a failure is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -39,7 +39,7 @@ fn experiment_3_pd_versus_fuzzy() {
     // Holds: OS(fuzzy) ≤ OS(PD) + 5 points.
     assert!(fz.overshoot <= pd.overshoot + 5.0);
     // Digest §8.3 also asks ts5%(fuzzy) ≤ ts5%(PD). It does NOT hold here, and we do not tune it:
-    // with the output normalised to the stick (digest §8.3), the fuzzy surface gives at most
+    // with the output normalised to the stick (docs/PAPER.md §8.3), the fuzzy surface gives at most
     // |u| = 0.52 with one input saturated (0.444 at the 50° step, e_n = 0.5), while the PD
     // (5 %/deg) saturates at full stick up to 20° of error. The fuzzy accelerates the stand
     // with less than half the torque: no overshoot, but a slower 5 % settling. We record
@@ -74,7 +74,7 @@ fn experiment_4_fuzzy_recovers_from_every_pulse_within_2_s() {
         pd.disturbance_iae, fz.disturbance_iae
     );
     assert!(fz.final_error < 1.0);
-    // The digest's "better disturbance rejection" claims (IAE_fuzzy ≤ IAE_PD, peak_fuzzy ≤
+    // The "better disturbance rejection" checks of docs/PAPER.md §8.3 (IAE_fuzzy ≤ IAE_PD, peak_fuzzy ≤
     // peak_PD) do NOT hold in this reproduction (same cause as experiment 3: less stick
     // authority near zero error: 0.02–0.03 stick/deg against the PD's 0.05). They are
     // reported, not asserted.

@@ -1,4 +1,4 @@
-//! Model checks of digest §8.4 that guard the errata.
+//! Model checks of docs/PAPER.md §8.4 that guard the errata.
 
 // Helpers outside #[test] fns may unwrap too: a failure is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]

@@ -1,4 +1,4 @@
-//! PD `paper_symmetric` on Simulation 1 (digest §8.1).
+//! PD `paper_symmetric` on Simulation 1 (docs/PAPER.md §8.1).
 
 // Helpers outside #[test] fns may unwrap too: a failure is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -20,7 +20,7 @@ fn reaches_within_5cm_at_7_1_s() {
     let reach = m.reach_5cm().unwrap();
     println!("Simulation 1 PD: reach(5 cm) = {reach:.3} s, {m:?}");
     assert!((reach - 7.1).abs() <= 0.2, "reach {reach}");
-    // Final state (digest §8.1).
+    // Final state (docs/PAPER.md §8.1).
     let last = traj.final_state().unwrap();
     assert!(m.final_distance < 0.01);
     assert!(last.attitude.z.abs() < 0.1f64.to_radians());

@@ -1,4 +1,4 @@
-//! PD on Simulation 2 with noise reading (a), over 20 seeds (digest §8.2, Table 4).
+//! PD on Simulation 2 with noise reading (a), over 20 seeds (docs/PAPER.md §8.2, Table 4).
 
 // Helpers outside #[test] fns may unwrap too: a failure is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -56,5 +56,5 @@ fn reading_b_and_noise_free_reach_the_goal() {
     let m = FlightMetrics::from_trajectory(&clean.run(&mut pd).unwrap());
     let reach = m.reach_5cm().unwrap();
     println!("Simulation 2 noise-free reach(5 cm) = {reach:.3} s");
-    assert!((reach - 6.8).abs() < 0.2, "{reach}"); // prototype 6.80 s (digest §8.2)
+    assert!((reach - 6.8).abs() < 0.2, "{reach}"); // prototype 6.80 s (docs/PAPER.md §8.2)
 }

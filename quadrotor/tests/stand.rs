@@ -1,4 +1,4 @@
-//! PD test-stand experiments 1, 3, 4 (digest §8.3).
+//! PD test-stand experiments 1, 3, 4 (docs/PAPER.md §8.3).
 
 // Helpers outside #[test] fns may unwrap too: a failure is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]

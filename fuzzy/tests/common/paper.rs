@@ -3,13 +3,13 @@
 //! Shared by the `fuzzy` tests, `examples/fuzzy_pd.rs` and `benches/engine.rs` (through
 //! `#[path]`), so that all of them use one definition.
 //!
-//! - Membership functions: the paper's Table 1 with the erratum of the digest
-//!   (`shared/paper/README.md` §2: input P has c = +0.275, not −0.275). NB/PB are two-sided
+//! - Membership functions: the paper's Table 1 with the erratum of
+//!   docs/PAPER.md (§2: input P has c = +0.275, not −0.275). NB/PB are two-sided
 //!   Gaussians with a flat outer shoulder (MATLAB `gauss2mf` with c = ∓∞).
-//! - Rules: the digest's reconstructed Table 2 (§5.3), out = clamp(i_e + i_de, −3, 3) with
+//! - Rules: the reconstructed Table 2 of docs/PAPER.md (§5.3), out = clamp(i_e + i_de, −3, 3) with
 //!   i ∈ {NB: −2, N: −1, Z: 0, P: 1, PB: 2} and out ∈ {NB: −3, …, PB: 3}; it matches the one
 //!   rule the paper states (e = N, de = PB → PS).
-//! - Operators: AND = min, implication = min, aggregation = max (MATLAB's defaults, digest §5.3);
+//! - Operators: AND = min, implication = min, aggregation = max (MATLAB's defaults, docs/PAPER.md §5.3);
 //!   defuzzification by bisector ("mean-area").
 
 #![allow(dead_code, unreachable_pub)]
@@ -42,7 +42,7 @@ pub fn input(name: &str) -> Result<InputVariable, ShapeError> {
     Ok(InputVariable::new(name, -1.0, 1.0)
         .term("NB", shoulder_left(-0.7, 0.18)?) // Table 1: c = −∞, −0.7; σ = ∞, 0.18
         .term("N", gauss(-0.275, 0.18)?) // Table 1
-        .term("Z", gauss(0.0, 0.015)?) // Table 1 (narrow Z, kept literal: digest §2)
+        .term("Z", gauss(0.0, 0.015)?) // Table 1 (narrow Z, kept literal: docs/PAPER.md §2)
         .term("P", gauss(0.275, 0.18)?) // Table 1 with the erratum c = +0.275
         .term("PB", shoulder_right(0.7, 0.18)?)) // Table 1
 }

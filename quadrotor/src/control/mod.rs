@@ -2,10 +2,10 @@
 //!
 //! | controller | loops | source |
 //! |---|---|---|
-//! | [`PdController`] | z, x → θ_d, y → φ_d, φ, θ, ψ | Erginer & Altuğ §3.1, corrected (digest §5.1) |
-//! | [`StandPd`] | yaw only, stick output | test stand, digest §8.3 |
-//! | [`HybridFuzzyPd`] | six fuzzy modules + PD desired rates | Erginer & Altuğ §3.2 (digest §5.2–5.4) |
-//! | [`StandFuzzy`] | yaw fuzzy module, stick output | test stand, digest §8.3 |
+//! | [`PdController`] | z, x → θ_d, y → φ_d, φ, θ, ψ | Erginer & Altuğ §3.1, corrected (docs/PAPER.md §5.1) |
+//! | [`StandPd`] | yaw only, stick output | test stand, docs/PAPER.md §8.3 |
+//! | [`HybridFuzzyPd`] | six fuzzy modules + PD desired rates | Erginer & Altuğ §3.2 (docs/PAPER.md §5.2–5.4) |
+//! | [`StandFuzzy`] | yaw fuzzy module, stick output | test stand, docs/PAPER.md §8.3 |
 //!
 //! A controller is called by the runner every control period and its command is held
 //! (zero-order hold) until the next call; see [`crate::scenario::ControlTiming`].

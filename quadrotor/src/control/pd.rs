@@ -1,4 +1,4 @@
-//! The corrected PD controller of Erginer & Altuğ §3.1 (digest §5.1).
+//! The corrected PD controller of Erginer & Altuğ §3.1 (docs/PAPER.md §5.1).
 
 use serde::{Deserialize, Serialize};
 
@@ -24,7 +24,7 @@ impl PdGains {
     }
 }
 
-/// How the x/y outer loops are scaled in eqs. (20)–(25) (digest §2, rows (20)–(21)).
+/// How the x/y outer loops are scaled in eqs. (20)–(25) (docs/PAPER.md §2, rows (20)–(21)).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum Kappa {
     /// κ = m/U1 ("combine U1 and m with the constants"), the default; ≈ 1/g at hover.
@@ -34,7 +34,7 @@ pub enum Kappa {
     Unity,
 }
 
-/// Gains and limits of [`PdController`] (Erginer & Altuğ Table 3; digest §5.5).
+/// Gains and limits of [`PdController`] (Erginer & Altuğ Table 3; docs/PAPER.md §5.5).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PdConfig {
@@ -53,28 +53,28 @@ pub struct PdConfig {
     /// Scaling of the x/y loops.
     pub kappa: Kappa,
     /// Tilt clamp φ_max = θ_max on the desired angles, rad. Default 30° (a safety clamp, not in the
-    /// paper; it does not bind in Simulations 1/2, digest §5.1).
+    /// paper; it does not bind in Simulations 1/2, docs/PAPER.md §5.1).
     pub max_tilt: f64,
 }
 
 impl PdConfig {
-    /// Table 3 as printed (digest §5.5): pitch (3048.9, 15), y (0.05, 0.05).
+    /// Table 3 as printed (docs/PAPER.md §5.5): pitch (3048.9, 15), y (0.05, 0.05).
     #[must_use]
     pub fn paper_literal() -> Self {
         Self {
             z: PdGains::new(2.0, 2.0),         // Erginer & Altuğ, Table 3
             x: PdGains::new(0.45, 1.0),        // Table 3, "θ_d" row
-            y: PdGains::new(0.05, 0.05),       // Table 3, "φ_d" row (OCR-damaged, digest §5.5)
-            roll: PdGains::new(31.8, 10.0),    // Table 3
-            pitch: PdGains::new(3048.9, 15.0), // Table 3 (suspicious, digest §5.5)
-            yaw: PdGains::new(0.008, 0.01),    // Table 3
+            y: PdGains::new(0.05, 0.05), // Table 3, "φ_d" row (OCR-damaged, docs/PAPER.md §5.5)
+            roll: PdGains::new(31.8, 10.0), // Table 3
+            pitch: PdGains::new(3048.9, 15.0), // Table 3 (suspicious, docs/PAPER.md §5.5)
+            yaw: PdGains::new(0.008, 0.01), // Table 3
             kappa: Kappa::ThrustScaled,
             max_tilt: 30f64.to_radians(),
         }
     }
 
-    /// The symmetric reading of Table 3 (digest §5.5): pitch = roll = (31.8, 10), y = x = (0.45, 1).
-    /// Reproduces the paper's 7.1 s for Simulation 1 (digest §8.1).
+    /// The symmetric reading of Table 3 (docs/PAPER.md §5.5): pitch = roll = (31.8, 10), y = x = (0.45, 1).
+    /// Reproduces the paper's 7.1 s for Simulation 1 (docs/PAPER.md §8.1).
     #[must_use]
     pub fn paper_symmetric() -> Self {
         Self {
@@ -85,7 +85,7 @@ impl PdConfig {
     }
 }
 
-/// The corrected PD controller of Erginer & Altuğ §3.1 (digest §5.1).
+/// The corrected PD controller of Erginer & Altuğ §3.1 (docs/PAPER.md §5.1).
 ///
 /// ```text
 /// e = actual − desired (position loops),  κ = m/U1
@@ -180,7 +180,7 @@ impl Controller for PdController {
         let eta = measured.attitude;
         let eta_dot = measured.euler_rates();
         let tilt_cos = (eta.x.cos() * eta.y.cos()).max(MIN_TILT_COSINE);
-        // eq. (16), sign corrected (digest §2): U1 = m[g − K_pz e_z − K_dz ė_z]/(CθCφ).
+        // eq. (16), sign corrected (docs/PAPER.md §2): U1 = m[g − K_pz e_z − K_dz ė_z]/(CθCφ).
         let u1 = self.mass * (self.gravity - c.z.kp * e.z - c.z.kd * ed.z) / tilt_cos;
         let kappa = match c.kappa {
             Kappa::ThrustScaled => self.mass / u1.max(MIN_THRUST),
@@ -221,7 +221,7 @@ mod tests {
 
     #[test]
     fn outer_loop_signs_follow_the_corrected_equations() {
-        // Goal at +x and +y: need θ > 0 (U3 > 0, digest erratum (23)) and φ < 0 (U2 < 0).
+        // Goal at +x and +y: need θ > 0 (U3 > 0, docs/PAPER.md §2, erratum (23)) and φ < 0 (U2 < 0).
         let s = State::default();
         let c = pd()
             .update(&s, &Setpoint::hold(Vector3::new(1.0, 1.0, 0.0), 0.0), 0.001)

@@ -1,10 +1,10 @@
-//! Yaw-only PD for the gimbal test stand (Erginer & Altuğ §5; digest §8.3, experiment 1).
+//! Yaw-only PD for the gimbal test stand (Erginer & Altuğ §5; docs/PAPER.md §8.3, experiment 1).
 
 use super::{Controller, Setpoint, wrap_angle};
 use crate::error::{Error, positive};
 use crate::model::{Command, State};
 
-/// Yaw PD working in degrees with a stick output, as on the paper's test stand (digest §8.3):
+/// Yaw PD working in degrees with a stick output, as on the paper's test stand (docs/PAPER.md §8.3):
 ///
 /// ```text
 /// u  = sat((K_p e_deg + K_d ė_deg)/full_scale, ±1)    (stick, 1 = full deflection)
@@ -24,7 +24,7 @@ pub struct StandPd {
 
 impl StandPd {
     /// A stand PD; `kp` in %stick/deg, `kd` in %stick/(deg/s) when `full_scale` = 100, `u4_max`
-    /// in N m (OS4 with r_tw = 2: 0.153, digest §3.3).
+    /// in N m (OS4 with r_tw = 2: 0.153, docs/PAPER.md §3.3).
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] for a non-positive scale or authority.
@@ -40,7 +40,7 @@ impl StandPd {
         })
     }
 
-    /// Experiment 1's PD: K_p = 5, K_d = 1, percent stick (Erginer & Altuğ §5; digest §8.3).
+    /// Experiment 1's PD: K_p = 5, K_d = 1, percent stick (Erginer & Altuğ §5; docs/PAPER.md §8.3).
     ///
     /// # Errors
     /// As [`StandPd::new`].

@@ -1,11 +1,11 @@
-//! Yaw-only fuzzy PD for the gimbal test stand (Erginer & Altuğ §5; digest §8.3, experiments 2–4).
+//! Yaw-only fuzzy PD for the gimbal test stand (Erginer & Altuğ §5; docs/PAPER.md §8.3, experiments 2–4).
 
 use super::fuzzy_pd::{FuzzyModule, FuzzyScale, Module, RuleTexts};
 use super::{Controller, Setpoint, wrap_angle};
 use crate::error::{Error, positive};
 use crate::model::{Command, State};
 
-/// The yaw fuzzy module on the test stand, in degrees with a stick output (digest §8.3):
+/// The yaw fuzzy module on the test stand, in degrees with a stick output (docs/PAPER.md §8.3):
 ///
 /// ```text
 /// e = ψ − ψ_d, ė = ψ̇ − ψ̇_d   (deg, deg/s)
@@ -50,7 +50,7 @@ impl StandFuzzy {
         })
     }
 
-    /// Experiment 2's scales K_p = 0.01 /deg, K_d = 0.004 s/deg (Erginer & Altuğ §5; digest §8.3),
+    /// Experiment 2's scales K_p = 0.01 /deg, K_d = 0.004 s/deg (Erginer & Altuğ §5; docs/PAPER.md §8.3),
     /// used for experiments 2–4.
     ///
     /// # Errors

@@ -1,4 +1,4 @@
-//! Scenario-level metric sets for flight runs and test-stand runs (digest §8).
+//! Scenario-level metric sets for flight runs and test-stand runs (docs/PAPER.md §8).
 
 use super::{
     MeanStd, control_effort, iae, mean_std, overshoot, peak_to_peak, reach_time,
@@ -8,7 +8,7 @@ use crate::model::Disturbance;
 use crate::model::StateField;
 use crate::trajectory::Trajectory;
 
-/// Metrics of a free-flight run (digest §8.1–8.2).
+/// Metrics of a free-flight run (docs/PAPER.md §8.1–8.2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FlightMetrics {
     /// Reach time within 2, 5 and 10 cm, s (`None`: not reached by the end).
@@ -35,7 +35,7 @@ pub struct FlightMetrics {
     pub attitude_measured: [MeanStd; 3],
 }
 
-/// Reach tolerances of [`FlightMetrics::reach`], m (digest §8: 5 cm primary, 2 and 10 cm).
+/// Reach tolerances of [`FlightMetrics::reach`], m (docs/PAPER.md §8: 5 cm primary, 2 and 10 cm).
 pub const REACH_TOLERANCES: [f64; 3] = [0.02, 0.05, 0.10];
 
 impl FlightMetrics {
@@ -85,7 +85,7 @@ impl FlightMetrics {
     }
 }
 
-/// Response to one disturbance pulse on the stand (digest §8.3, experiment 4), in degrees.
+/// Response to one disturbance pulse on the stand (docs/PAPER.md §8.3, experiment 4), in degrees.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DisturbanceResponse {
     /// Pulse start, s.
@@ -96,7 +96,7 @@ pub struct DisturbanceResponse {
     pub recovery: Option<f64>,
 }
 
-/// Metrics of a test-stand run, in degrees (digest §8.3).
+/// Metrics of a test-stand run, in degrees (docs/PAPER.md §8.3).
 #[derive(Debug, Clone, PartialEq)]
 pub struct StandMetrics {
     /// 5 % settling time of the step, s.

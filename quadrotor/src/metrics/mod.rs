@@ -1,4 +1,4 @@
-//! Performance metrics: pure functions over sampled signals (digest §8, "Common metric definitions").
+//! Performance metrics: pure functions over sampled signals (docs/PAPER.md §8, "Common metric definitions").
 //!
 //! | metric | definition |
 //! |---|---|
@@ -49,7 +49,7 @@ fn last_entry(t: &[f64], n: usize, dev: impl Fn(usize) -> f64, level: f64) -> Op
     }
 }
 
-/// First time after which `distance < tol` for the rest of the run (digest §8 `t_reach`).
+/// First time after which `distance < tol` for the rest of the run (docs/PAPER.md §8 `t_reach`).
 #[must_use]
 pub fn reach_time(t: &[f64], distance: &[f64], tol: f64) -> Option<f64> {
     let n = t.len().min(distance.len());
@@ -128,7 +128,7 @@ pub fn iae(t: &[f64], y: &[f64], target: f64) -> f64 {
     trapezoid(&t[..n], |i| (y[i] - target).abs())
 }
 
-/// Control effort ∫‖U‖² dt, with ‖U‖² = U1² + U2² + U3² + U4² (mixed units, as in digest §8).
+/// Control effort ∫‖U‖² dt, with ‖U‖² = U1² + U2² + U3² + U4² (mixed units, as in docs/PAPER.md §8).
 #[must_use]
 pub fn control_effort(t: &[f64], commands: &[Command]) -> f64 {
     let n = t.len().min(commands.len());

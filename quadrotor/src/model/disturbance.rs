@@ -1,4 +1,4 @@
-//! External disturbances: seeded yaw-torque pulses (Erginer & Altuğ §5, experiment 4; digest
+//! External disturbances: seeded yaw-torque pulses (Erginer & Altuğ §5, experiment 4; docs/PAPER.md
 //! §8.3). They live in the model so that runners, metrics and reports share them.
 
 use rand::rngs::StdRng;
@@ -6,7 +6,7 @@ use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 
 /// Yaw-torque pulses τ_d = s_k A for `duration` s at each of `times`, with seeded random signs
-/// s_k = ±1 (digest §8.3, experiment 4).
+/// s_k = ±1 (docs/PAPER.md §8.3, experiment 4).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DisturbanceSchedule {

@@ -2,13 +2,13 @@
 //!
 //! | item | what | source |
 //! |---|---|---|
-//! | [`State`] | position, velocity, ZYX Euler angles, body rates | eqs. (1)–(4), digest §1 |
-//! | [`QuadrotorParams`] | OS4 mass, inertia, b, d, J_r | digest §4.2 |
-//! | [`Mixer`], [`Actuator`] | inverse of eq. (15), limits, motor lag | digest §3.3 |
-//! | [`NewtonEuler`] | full rigid-body model | digest §3.1 |
-//! | [`PaperForm`] | corrected eqs. (9)–(14) | digest §3.2 |
-//! | [`StandDynamics`], [`StandConfig`] | the 1-DoF yaw test stand | §5, digest §8.3 |
-//! | [`Disturbance`], [`DisturbanceSchedule`] | seeded yaw-torque pulses | §5 exp. 4, digest §8.3 |
+//! | [`State`] | position, velocity, ZYX Euler angles, body rates | eqs. (1)–(4), docs/PAPER.md §1 |
+//! | [`QuadrotorParams`] | OS4 mass, inertia, b, d, J_r | docs/PAPER.md §4.2 |
+//! | [`Mixer`], [`Actuator`] | inverse of eq. (15), limits, motor lag | docs/PAPER.md §3.3 |
+//! | [`NewtonEuler`] | full rigid-body model | docs/PAPER.md §3.1 |
+//! | [`PaperForm`] | corrected eqs. (9)–(14) | docs/PAPER.md §3.2 |
+//! | [`StandDynamics`], [`StandConfig`] | the 1-DoF yaw test stand | §5, docs/PAPER.md §8.3 |
+//! | [`Disturbance`], [`DisturbanceSchedule`] | seeded yaw-torque pulses | §5 exp. 4, docs/PAPER.md §8.3 |
 
 mod disturbance;
 mod newton_euler;
@@ -38,7 +38,7 @@ pub trait Dynamics<const N: usize> {
     fn derivative(&self, t: f64, x: &SVector<f64, N>, u: &Self::Input) -> SVector<f64, N>;
 }
 
-/// Sign convention of the gyroscopic term (digest §2, E-6).
+/// Sign convention of the gyroscopic term (docs/PAPER.md §2, E-6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum GyroSign {
     /// Consistent with the yaw row of eq. (7): rotors 1 and 3 spin about +z_B and the gyroscopic
@@ -63,10 +63,10 @@ impl GyroSign {
 /// Which rigid-body model a scenario uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum ModelForm {
-    /// [`NewtonEuler`] (digest §3.1), the physically correct reference.
+    /// [`NewtonEuler`] (docs/PAPER.md §3.1), the physically correct reference.
     #[default]
     Full,
-    /// [`PaperForm`] (digest §3.2), the small-angle form the paper prints.
+    /// [`PaperForm`] (docs/PAPER.md §3.2), the small-angle form the paper prints.
     Paper,
 }
 
@@ -74,13 +74,13 @@ pub enum ModelForm {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ModelConfig {
-    /// Full Newton–Euler or paper form. Default full (digest §7).
+    /// Full Newton–Euler or paper form. Default full (docs/PAPER.md §7).
     pub form: ModelForm,
-    /// Gyroscopic sign convention. Default consistent (digest E-6).
+    /// Gyroscopic sign convention. Default consistent (docs/PAPER.md §2, E-6).
     pub gyro_sign: GyroSign,
     /// Rotor-speed limits and saturation mode.
     pub limits: RotorLimits,
     /// First-order motor time constant τ_m, s; `None` (default) = ideal speed tracking, as in the
-    /// paper. OS4's identified motor has τ_m = 0.178 s (digest §3.3).
+    /// paper. OS4's identified motor has τ_m = 0.178 s (docs/PAPER.md §3.3).
     pub motor_lag: Option<f64>,
 }

@@ -1,11 +1,11 @@
-//! The full Newton–Euler model (digest §3.1) and the paper-form model (digest §3.2).
+//! The full Newton–Euler model (docs/PAPER.md §3.1) and the paper-form model (docs/PAPER.md §3.2).
 
 use nalgebra::{SVector, Vector3};
 
 use super::state::euler_rates;
 use super::{Actuation, Dynamics, GyroSign, QuadrotorParams};
 
-/// Full rigid-body model (digest §3.1), errata of eqs. (4), (9)–(12) applied.
+/// Full rigid-body model (docs/PAPER.md §3.1), errata of eqs. (4), (9)–(12) applied.
 ///
 /// ```text
 /// m v̇ = −m g e_z + R(η) e_z U1                                    eqs. (3), (12)–(14)
@@ -23,7 +23,7 @@ pub struct NewtonEuler {
     pub gyro_sign: GyroSign,
 }
 
-/// Corrected paper-form model (digest §3.2), eqs. (9)–(14):
+/// Corrected paper-form model (docs/PAPER.md §3.2), eqs. (9)–(14):
 ///
 /// ```text
 /// φ̈ = θ̇ ψ̇ (I_y − I_z)/I_x − (J_r/I_x) θ̇ Ω + (l/I_x) U2
@@ -33,7 +33,7 @@ pub struct NewtonEuler {
 /// The model is integrated on (η, η̇) exactly as printed; the state still carries body rates
 /// ω = E⁻¹(η) η̇, so a controller reading [`State::euler_rates`](super::State::euler_rates) sees
 /// the model's own η̇. (Eqs. (9)–(11) write Euler-angle accelerations where Euler's equation gives
-/// body-rate derivatives; this is the paper's near-hover simplification, digest §2 row (9).)
+/// body-rate derivatives; this is the paper's near-hover simplification, docs/PAPER.md §2 row (9).)
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PaperForm {
     /// Physical parameters.

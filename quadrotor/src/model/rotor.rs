@@ -1,4 +1,4 @@
-//! Commands U1–U4, the mixer (inverse of eq. (15)), rotor-speed limits and motor lag (digest §3.3).
+//! Commands U1–U4, the mixer (inverse of eq. (15)), rotor-speed limits and motor lag (docs/PAPER.md §3.3).
 
 use serde::{Deserialize, Serialize};
 
@@ -40,7 +40,7 @@ impl Command {
     }
 }
 
-/// What the mixer does with rotor speeds outside [Ω_min, Ω_max] (digest §3.3).
+/// What the mixer does with rotor speeds outside [Ω_min, Ω_max] (docs/PAPER.md §3.3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum Saturation {
     /// No limits: the dynamics receive the commanded U directly; Ω_i (for the gyroscopic
@@ -56,11 +56,11 @@ pub enum Saturation {
 #[serde(deny_unknown_fields, default)]
 pub struct RotorLimits {
     /// Per-rotor max-thrust / hover-thrust ratio r_tw; Ω_max² = r_tw Ω_h². Default 2
-    /// (an assumption, not from the paper; digest §3.3). Dimensionless, > 1.
+    /// (an assumption, not from the paper; docs/PAPER.md §3.3). Dimensionless, > 1.
     pub thrust_to_hover: f64,
-    /// Minimum rotor speed Ω_min, rad/s. Default 0 (digest §3.3).
+    /// Minimum rotor speed Ω_min, rad/s. Default 0 (docs/PAPER.md §3.3).
     pub min_speed: f64,
-    /// Saturation mode. Default [`Saturation::Clamp`] (digest §7).
+    /// Saturation mode. Default [`Saturation::Clamp`] (docs/PAPER.md §7).
     pub saturation: Saturation,
 }
 
@@ -81,13 +81,13 @@ pub struct Actuation {
     pub command: Command,
     /// Rotor speeds Ω1–Ω4, rad/s (non-negative).
     pub speeds: [f64; 4],
-    /// Signed rotor speed about +z_B, Ω_s = Ω1 − Ω2 + Ω3 − Ω4, rad/s (digest §1; = −Ω_r).
+    /// Signed rotor speed about +z_B, Ω_s = Ω1 − Ω2 + Ω3 − Ω4, rad/s (docs/PAPER.md §1; = −Ω_r).
     pub signed_speed: f64,
     /// Whether any commanded Ω_i² was outside the limits.
     pub saturated: bool,
 }
 
-/// Inverse of eq. (15) with rotor-speed limits (digest §3.3).
+/// Inverse of eq. (15) with rotor-speed limits (docs/PAPER.md §3.3).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mixer {
     b: f64,
@@ -130,7 +130,7 @@ impl Mixer {
         self.max_sq.sqrt()
     }
 
-    /// Ω_i² from U (inverse of eq. (15); digest §3.3), unclamped:
+    /// Ω_i² from U (inverse of eq. (15); docs/PAPER.md §3.3), unclamped:
     /// Ω1² = U1/4b − U3/2b − U4/4d, Ω2² = U1/4b − U2/2b + U4/4d,
     /// Ω3² = U1/4b + U3/2b − U4/4d, Ω4² = U1/4b + U2/2b + U4/4d.
     #[must_use]
@@ -184,15 +184,15 @@ impl Mixer {
     }
 }
 
-/// Ω_s = Ω1 − Ω2 + Ω3 − Ω4 (digest §1).
+/// Ω_s = Ω1 − Ω2 + Ω3 − Ω4 (docs/PAPER.md §1).
 fn signed(s: &[f64; 4]) -> f64 {
     s[0] - s[1] + s[2] - s[3]
 }
 
-/// The mixer plus an optional first-order motor lag Ω̇_i = (Ω_cmd,i − Ω_i)/τ_m (digest §3.3).
+/// The mixer plus an optional first-order motor lag Ω̇_i = (Ω_cmd,i − Ω_i)/τ_m (docs/PAPER.md §3.3).
 ///
 /// The lag is discretised exactly per integration step (Ω ← Ω_cmd + (Ω − Ω_cmd) e^(−dt/τ_m),
-/// as Flightmare does, digest §6) and the resulting speeds are held over the step.
+/// as Flightmare does, docs/PAPER.md §6) and the resulting speeds are held over the step.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Actuator {
     mixer: Mixer,

@@ -1,4 +1,4 @@
-//! The yaw-only gimbal test stand of Erginer & Altuğ §5 as a 1-DoF model (digest §8.3):
+//! The yaw-only gimbal test stand of Erginer & Altuğ §5 as a 1-DoF model (docs/PAPER.md §8.3):
 //! its assumed physical parameters and its dynamics.
 
 use nalgebra::SVector;
@@ -6,21 +6,21 @@ use serde::{Deserialize, Serialize};
 
 use super::Dynamics;
 
-/// Physical assumptions for the stand (the paper gives none; digest §8.3).
+/// Physical assumptions for the stand (the paper gives none; docs/PAPER.md §8.3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct StandConfig {
-    /// Yaw inertia I_z, kg m². OS4 1.3e-2 (digest §4.2; the Draganflyer's is unknown).
+    /// Yaw inertia I_z, kg m². OS4 1.3e-2 (docs/PAPER.md §4.2; the Draganflyer's is unknown).
     pub inertia: f64,
-    /// Viscous stand friction c_ψ, N m s. 1e-3 (assumption, digest §8.3).
+    /// Viscous stand friction c_ψ, N m s. 1e-3 (assumption, docs/PAPER.md §8.3).
     pub friction: f64,
-    /// Yaw authority U4,max at full stick, N m. OS4 with r_tw = 2: 0.153 (digest §3.3).
+    /// Yaw authority U4,max at full stick, N m. OS4 with r_tw = 2: 0.153 (docs/PAPER.md §3.3).
     pub u4_max: f64,
     /// First-order lag τ_m of the yaw torque, s; `None` (default) = none. Digest §8.3 suggests
     /// 0.1 s when enabled; with it the experiment-1 PD overshoots ≈ 64 %, so the reproduction
     /// default follows the paper, which has no motor dynamics.
     pub motor_lag: Option<f64>,
-    /// Pure command delay t_d, s (whole multiple of dt). Default 40 ms (RC PPM, digest §8.3).
+    /// Pure command delay t_d, s (whole multiple of dt). Default 40 ms (RC PPM, docs/PAPER.md §8.3).
     pub command_delay: f64,
 }
 

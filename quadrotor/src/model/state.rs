@@ -1,11 +1,11 @@
-//! The 12-element rigid-body state and its frames (digest §1).
+//! The 12-element rigid-body state and its frames (docs/PAPER.md §1).
 
 use nalgebra::{Matrix3, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// Rigid-body state of the vehicle.
 ///
-/// Frames (digest §1): inertial frame A with z up; body frame B with x forward, y left, z up.
+/// Frames (docs/PAPER.md §1): inertial frame A with z up; body frame B with x forward, y left, z up.
 /// Euler angles are ZYX: R = Rz(ψ) Ry(θ) Rx(φ), mapping body vectors into A (eq. (1)–(2)).
 /// The vector layout of [`State::to_vector`] is
 /// `[x, y, z, ẋ, ẏ, ż, φ, θ, ψ, p, q, r]`.
@@ -153,7 +153,7 @@ impl State {
         rotation(&self.attitude)
     }
 
-    /// Euler rates η̇ = E(η) ω (ZYX), the corrected eq. (4) (digest §2).
+    /// Euler rates η̇ = E(η) ω (ZYX), the corrected eq. (4) (docs/PAPER.md §2).
     #[must_use]
     pub fn euler_rates(&self) -> Vector3<f64> {
         euler_rates(&self.attitude, &self.body_rates)
@@ -179,7 +179,7 @@ pub fn rotation(eta: &Vector3<f64>) -> Matrix3<f64> {
     )
 }
 
-/// Euler rates from body rates, corrected eq. (4) (digest §2, ZYX):
+/// Euler rates from body rates, corrected eq. (4) (docs/PAPER.md §2, ZYX):
 /// φ̇ = p + (q Sφ + r Cφ) Tθ, θ̇ = q Cφ − r Sφ, ψ̇ = (q Sφ + r Cφ)/Cθ. Singular at θ = ±90°.
 #[must_use]
 pub fn euler_rates(eta: &Vector3<f64>, omega: &Vector3<f64>) -> Vector3<f64> {

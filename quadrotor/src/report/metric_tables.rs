@@ -4,7 +4,7 @@
 use super::table::{Table, fmt_opt};
 use crate::metrics::{FlightMetrics, StandMetrics};
 
-/// Step metrics per axis (digest §8.1) for several controllers on one scenario: one column per
+/// Step metrics per axis (docs/PAPER.md §8.1) for several controllers on one scenario: one column per
 /// `(controller, metrics)` pair.
 #[must_use]
 pub fn step_table(title: impl Into<String>, runs: &[(&str, &FlightMetrics)]) -> Table {
@@ -43,12 +43,14 @@ pub fn step_table(title: impl Into<String>, runs: &[(&str, &FlightMetrics)]) -> 
     row("rotor saturation [% of time]", &|m| {
         format!("{:.1}", 100.0 * m.saturation_fraction)
     });
-    t.push_note("reach: first time after which ‖p − goal‖ stays below the tolerance (digest §8)");
+    t.push_note(
+        "reach: first time after which ‖p − goal‖ stays below the tolerance (docs/PAPER.md §8)",
+    );
     t.push_note("settling: last exit from ±2% of the step; yaw band max(2% of step, 0.5°)");
     t
 }
 
-/// Test-stand metrics (digest §8.3), one column per `(controller, metrics)` pair, in degrees.
+/// Test-stand metrics (docs/PAPER.md §8.3), one column per `(controller, metrics)` pair, in degrees.
 #[must_use]
 pub fn stand_table(title: impl Into<String>, runs: &[(&str, &StandMetrics)]) -> Table {
     let mut header = vec!["metric".to_owned()];

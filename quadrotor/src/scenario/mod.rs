@@ -1,12 +1,12 @@
-//! The paper's scenarios (digest §8) as constructors and RON files, and the runners.
+//! The paper's scenarios (docs/PAPER.md §8) as constructors and RON files, and the runners.
 //!
 //! | scenario | constructor | file | paper |
 //! |---|---|---|---|
-//! | Simulation 1 | [`Scenario::simulation1`] | `scenarios/simulation1.ron` | §4, Figs. 5–6; digest §8.1 |
-//! | Simulation 2 (a) | [`Scenario::simulation2`] | `scenarios/simulation2a.ron` | §4, Table 4; digest §8.2 |
-//! | Simulation 2 (b) | [`Scenario::simulation2`] | `scenarios/simulation2b.ron` | digest §8.2 reading (b) |
-//! | Stand exp. 1, 3, 4 | [`StandScenario::experiment1`], … | `scenarios/stand_exp*.ron` | §5; digest §8.3 |
-//! | Stand exp. 2 (fuzzy) | [`StandScenario::experiment2`] | – | §5; digest §8.3 |
+//! | Simulation 1 | [`Scenario::simulation1`] | `scenarios/simulation1.ron` | §4, Figs. 5–6; docs/PAPER.md §8.1 |
+//! | Simulation 2 (a) | [`Scenario::simulation2`] | `scenarios/simulation2a.ron` | §4, Table 4; docs/PAPER.md §8.2 |
+//! | Simulation 2 (b) | [`Scenario::simulation2`] | `scenarios/simulation2b.ron` | docs/PAPER.md §8.2 reading (b) |
+//! | Stand exp. 1, 3, 4 | [`StandScenario::experiment1`], … | `scenarios/stand_exp*.ron` | §5; docs/PAPER.md §8.3 |
+//! | Stand exp. 2 (fuzzy) | [`StandScenario::experiment2`] | – | §5; docs/PAPER.md §8.3 |
 //!
 //! The runners build a [`Simulation`](crate::Simulation). PD against fuzzy, Table 4 and the
 //! rest of the reproduction study are in [`crate::study`].
@@ -33,7 +33,7 @@ pub use stand::StandScenario;
 pub enum ControlTiming {
     /// Every `period` seconds (a whole multiple of dt), output held in between (zero-order hold).
     Sampled {
-        /// Control period, s. The paper scenarios use 1 ms (digest §7).
+        /// Control period, s. The paper scenarios use 1 ms (docs/PAPER.md §7).
         period: f64,
     },
     /// At every integrator stage, as a continuous-time Simulink block would. Only for
@@ -47,7 +47,7 @@ impl Default for ControlTiming {
     }
 }
 
-/// Which noise reading of Simulation 2 (digest §8.2).
+/// Which noise reading of Simulation 2 (docs/PAPER.md §8.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum NoiseReading {
     /// Variance 0.001 rad² (σ = 1.81°), the default reading.
@@ -65,9 +65,9 @@ pub struct Scenario {
     /// One line on what the scenario reproduces.
     #[serde(default)]
     pub description: String,
-    /// Run length T, s (paper: 20 s, digest §7).
+    /// Run length T, s (paper: 20 s, docs/PAPER.md §7).
     pub duration: f64,
-    /// Integration step h, s (1 ms, digest §7).
+    /// Integration step h, s (1 ms, docs/PAPER.md §7).
     pub dt: f64,
     /// Controller timing.
     #[serde(default)]
@@ -101,7 +101,7 @@ const fn one() -> usize {
 }
 
 impl Scenario {
-    /// Simulation 1 (Erginer & Altuğ §4; digest §8.1): (0, 0, 0), ψ0 = 20° → (3, 4, 2), ψ_d = 0,
+    /// Simulation 1 (Erginer & Altuğ §4; docs/PAPER.md §8.1): (0, 0, 0), ψ0 = 20° → (3, 4, 2), ψ_d = 0,
     /// T = 20 s, RK4 at 1 ms, control at 1 kHz, OS4, clamp with r_tw = 2.
     #[must_use]
     pub fn simulation1() -> Self {
@@ -123,7 +123,7 @@ impl Scenario {
         }
     }
 
-    /// Simulation 2 (Erginer & Altuğ §4, Table 4; digest §8.2): ψ0 = 40° → (2, 2, 4), ψ_d = 0,
+    /// Simulation 2 (Erginer & Altuğ §4, Table 4; docs/PAPER.md §8.2): ψ0 = 40° → (2, 2, 4), ψ_d = 0,
     /// T = 20 s, Gaussian noise on measured φ, θ, ψ held 0.1 s.
     #[must_use]
     pub fn simulation2(reading: NoiseReading) -> Self {

@@ -1,4 +1,4 @@
-//! The test-stand experiments of Erginer & Altuğ §5 (digest §8.3) and their runner: a
+//! The test-stand experiments of Erginer & Altuğ §5 (docs/PAPER.md §8.3) and their runner: a
 //! [`Simulation`] of [`StandDynamics`] with the stick, delay and disturbance actuator.
 
 use std::path::Path;
@@ -16,7 +16,7 @@ use crate::sense::{DelayLine, Perfect};
 use crate::simulation::{Actuate, Actuated, Simulation, Timing};
 use crate::trajectory::Trajectory;
 
-/// A test-stand experiment (digest §8.3).
+/// A test-stand experiment (docs/PAPER.md §8.3).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StandScenario {
@@ -51,7 +51,7 @@ const fn one() -> usize {
 }
 
 impl StandScenario {
-    /// Experiment 1: PD yaw step 0 → 50°, 10 s (Erginer & Altuğ §5; digest §8.3).
+    /// Experiment 1: PD yaw step 0 → 50°, 10 s (Erginer & Altuğ §5; docs/PAPER.md §8.3).
     #[must_use]
     pub fn experiment1() -> Self {
         Self {
@@ -68,7 +68,7 @@ impl StandScenario {
         }
     }
 
-    /// Experiment 2: fuzzy yaw step 0 → 30°, 10 s (Erginer & Altuğ §5; digest §8.3).
+    /// Experiment 2: fuzzy yaw step 0 → 30°, 10 s (Erginer & Altuğ §5; docs/PAPER.md §8.3).
     #[must_use]
     pub fn experiment2() -> Self {
         Self {
@@ -79,7 +79,7 @@ impl StandScenario {
         }
     }
 
-    /// Experiment 3: the 0 → 50° step on which PD and fuzzy are compared (digest §8.3).
+    /// Experiment 3: the 0 → 50° step on which PD and fuzzy are compared (docs/PAPER.md §8.3).
     #[must_use]
     pub fn experiment3() -> Self {
         Self {
@@ -90,7 +90,7 @@ impl StandScenario {
     }
 
     /// Experiment 4: hold 50° (stepped at 0) with 0.2 s pulses of ±0.5 U4,max at 3, 6, 10 s;
-    /// 14 s (digest §8.3).
+    /// 14 s (docs/PAPER.md §8.3).
     #[must_use]
     pub fn experiment4() -> Self {
         let stand = StandConfig::default();

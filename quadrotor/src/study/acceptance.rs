@@ -1,4 +1,4 @@
-//! The digest's acceptance checks (issue 5, "Done when"; digest §8) and their thresholds. The
+//! The acceptance checks of docs/PAPER.md §8 (issue 5, "Done when"; docs/PAPER.md §8) and their thresholds. The
 //! integration tests check the same claims against the same constants.
 
 use super::Findings;
@@ -18,15 +18,15 @@ pub const TAIL_FROM: f64 = 12.0;
 pub const TAIL_PEAK_TO_PEAK_MAX: f64 = 0.02;
 /// Simulation 1: the fuzzy yaw settles in at most this fraction of the PD's time.
 pub const YAW_SETTLING_RATIO_MAX: f64 = 0.5;
-/// Simulation 1 "x, y, z similar": RMS(fuzzy − PD) per axis at most this, m (digest §8.1).
+/// Simulation 1 "x, y, z similar": RMS(fuzzy − PD) per axis at most this, m (docs/PAPER.md §8.1).
 pub const RMS_DIFFERENCE_MAX: f64 = 0.35;
 /// Simulation 1 "similar": the reach times (5 cm) within this of each other, s.
 pub const REACH_GAP_MAX: f64 = 2.5;
-/// Simulation 2 (a): final distance to the goal below this (seed mean), m (digest §8.2).
+/// Simulation 2 (a): final distance to the goal below this (seed mean), m (docs/PAPER.md §8.2).
 pub const FINAL_DISTANCE_MAX_A: f64 = 0.2;
 /// Simulation 2 (b): final distance to the goal below this, m.
 pub const FINAL_DISTANCE_MAX_B: f64 = 0.02;
-/// Stand experiment 4: recovery to ±5 % (±2.5°) after each pulse within this, s (the digest
+/// Stand experiment 4: recovery to ±5 % (±2.5°) after each pulse within this, s (docs/PAPER.md
 /// asks it of the fuzzy; the PD meets it too).
 pub const STAND_RECOVERY_MAX: f64 = 2.0;
 
@@ -107,7 +107,7 @@ fn simulation1(res: &Findings, t: &mut Table) {
 /// The acceptance table, `None` if no check applies to the runs made.
 pub(super) fn acceptance(res: &Findings) -> Option<Table> {
     let mut t = Table::new(
-        "Acceptance (issue 5 / digest §8)",
+        "Acceptance (issue 5 / docs/PAPER.md §8)",
         ["check", "threshold", "PD", "fuzzy", "pass"],
     );
     simulation1(res, &mut t);

@@ -9,7 +9,7 @@ use crate::scenario::{Scenario, StandScenario};
 use crate::trajectory::Trajectory;
 
 /// RMS over time of the difference of the x, y, z positions, `b − a` per axis, m, over the
-/// samples both runs have (digest §8.1 "similar": ≤ 0.35 m per axis for fuzzy − PD).
+/// samples both runs have (docs/PAPER.md §8.1 "similar": ≤ 0.35 m per axis for fuzzy − PD).
 /// Zero for empty runs.
 ///
 /// # Examples

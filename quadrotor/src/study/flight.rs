@@ -133,7 +133,7 @@ fn hybrid_presets(s: &Scenario, pd: &Trajectory) -> Result<Table, Error> {
     row(&mut t, "max tilt [deg]", &|c| {
         format!("{:.2}", c.metrics.max_tilt.to_degrees())
     });
-    t.push_note("the paper leaves the altitude switch and φ_max unspecified (digest §5.2, §5.4); reproduction calibrates both to the paper's stated Simulation-1 outcome");
+    t.push_note("the paper leaves the altitude switch and φ_max unspecified (docs/PAPER.md §5.2, §5.4); reproduction calibrates both to the paper's stated Simulation-1 outcome");
     t.push_note("PD: paper_symmetric preset in every column");
     Ok(t)
 }

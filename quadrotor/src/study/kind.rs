@@ -25,11 +25,11 @@ use crate::trajectory::Trajectory;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[non_exhaustive]
 pub enum ControllerKind {
-    /// The corrected PD controller (digest §5.1, §8.3 exp. 1).
+    /// The corrected PD controller (docs/PAPER.md §5.1, §8.3 exp. 1).
     Pd,
-    /// The hybrid fuzzy PD controller (digest §5.2–5.4, §8.3 exp. 2), reproduction preset.
+    /// The hybrid fuzzy PD controller (docs/PAPER.md §5.2–5.4, §8.3 exp. 2), reproduction preset.
     Fuzzy,
-    /// The PD with Table 3's gains as printed (digest §5.5; never reaches 5 cm in Simulation 1).
+    /// The PD with Table 3's gains as printed (docs/PAPER.md §5.5; never reaches 5 cm in Simulation 1).
     PdLiteral,
     /// The hybrid fuzzy PD in the symmetric literal reading (z < 0.05 m switch, φ_max 20°).
     FuzzySymmetric,

@@ -17,7 +17,7 @@
 //! | `compare.rs` | [`rms_difference`], paired runs, the seed runner |
 //! | `flight.rs`, `stand.rs` | the Simulation 1/2 and test-stand parts of the study |
 //! | `table4.rs`, `table5.rs` | Table 4 over seeds ([`percent_change`]), Table 5 made measurable |
-//! | `acceptance.rs` | the digest's acceptance checks and their thresholds |
+//! | `acceptance.rs` | docs/PAPER.md's acceptance checks and their thresholds |
 //! | `paper.rs` | every number quoted from the paper, with its source |
 //! | `pd_paper.rs` | the PD against the paper's numbers |
 //! | `figures.rs` | the figure registry, one line per figure |

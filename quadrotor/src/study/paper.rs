@@ -1,12 +1,12 @@
 //! Every number the study quotes from Erginer & Altuğ, each with where the paper prints it,
-//! and the digest's reference values printed beside ours (digest §8).
+//! and docs/PAPER.md's reference values printed beside ours (docs/PAPER.md §8).
 //!
 //! | item | paper source |
 //! |---|---|
 //! | [`TABLE4`] | Table 4 (Simulation 2, attitude mean and std under noise, "% change") |
 //! | [`TABLE5`] | Table 5 (qualitative comparison) |
 //! | [`SIMULATION1_REACH`] | §4 and Fig. 5 ("both reach the goal in 7.1 s") |
-//! | [`PD_SIMULATION1`], [`PD_SIMULATION2`], [`PD_STAND`] | §4, Table 4, §5; digest §8 references |
+//! | [`PD_SIMULATION1`], [`PD_SIMULATION2`], [`PD_STAND`] | §4, Table 4, §5; docs/PAPER.md §8 references |
 
 use crate::model::StateField;
 
@@ -165,14 +165,14 @@ pub const SIMULATION1_REACH: Stated = Stated {
 };
 
 /// One row of a "PD vs paper" table: the metric, the paper's number (as printed, `-` when the
-/// paper gives none) and the digest's reference or acceptance bound.
+/// paper gives none) and docs/PAPER.md's reference or acceptance bound.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Expected {
     /// The metric, as the table's first column.
     pub metric: &'static str,
     /// The paper's number as printed, or `-`.
     pub paper: &'static str,
-    /// The digest's reference value or bound.
+    /// docs/PAPER.md's reference value or bound.
     pub reference: &'static str,
     /// Where the paper number is printed (empty when there is none).
     pub source: &'static str,
@@ -194,7 +194,12 @@ const fn ex(
 
 /// PD on Simulation 1 (`paper_symmetric`).
 pub const PD_SIMULATION1: [Expected; 6] = [
-    ex("reach 5 cm [s]", "7.1", "7.11 (digest §8.1)", "§4, Fig. 5"),
+    ex(
+        "reach 5 cm [s]",
+        "7.1",
+        "7.11 (docs/PAPER.md §8.1)",
+        "§4, Fig. 5",
+    ),
     ex("reach 2 cm [s]", "-", "8.17", ""),
     ex("ts2% x / y / z [s]", "-", "6.83 / 5.84 / 4.22", ""),
     ex("overshoot z [%]", "-", "4.32", ""),
@@ -206,7 +211,7 @@ pub const PD_SIMULATION1: [Expected; 6] = [
 pub const PD_LITERAL_SIMULATION1: [Expected; 1] = [ex(
     "reach 5 cm [s]",
     "7.1",
-    "none by 20 s (digest §8.1)",
+    "none by 20 s (docs/PAPER.md §8.1)",
     "§4, Fig. 5",
 )];
 

@@ -1,4 +1,4 @@
-//! The PD against the paper's and the digest's numbers (kept from the PD issue): Simulation 1
+//! The PD against the paper's and docs/PAPER.md's numbers (kept from the PD issue): Simulation 1
 //! in both PD presets, Simulation 2 over seeds, the stand with and without motor lag.
 
 use super::kind::ControllerKind;
@@ -143,7 +143,7 @@ pub(super) fn pd_vs_paper(plan: &Plan) -> Result<Vec<Table>, Error> {
         let (label, rows) = execute(&target, kind)?;
         let mut t = Table::new(
             format!("PD vs paper: {label}"),
-            ["metric", "ours", "paper", "digest / acceptance"],
+            ["metric", "ours", "paper", "PAPER.md / acceptance"],
         );
         t.align = vec![Align::Left, Align::Right, Align::Right, Align::Left];
         for (metric, ours) in rows {

@@ -1,4 +1,4 @@
-//! The test-stand part of the study: experiments 1–4 (digest §8.3) and their metrics table.
+//! The test-stand part of the study: experiments 1–4 (docs/PAPER.md §8.3) and their metrics table.
 
 use super::kind::ControllerKind;
 use super::{Plan, Results};

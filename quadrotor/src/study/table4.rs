@@ -1,4 +1,4 @@
-//! Table 4 (Erginer & Altuğ; digest §8.2) over seeds: PD and fuzzy on the same noise
+//! Table 4 (Erginer & Altuğ; docs/PAPER.md §8.2) over seeds: PD and fuzzy on the same noise
 //! sequences, the paper's "% change" with a paired bootstrap interval, and its rendering.
 
 use rand::rngs::StdRng;

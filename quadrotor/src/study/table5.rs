@@ -271,7 +271,7 @@ pub(super) fn table5(plan: &Plan, res: &Findings) -> Result<Table, Error> {
         "m, g, b, d, r_tw",
         "PD",
     );
-    t.note("modelling: both use m, g in the U1 feed-forward and κ = m/U1 in (20)–(25); the fuzzy output gains come from the actuator authority (m, g, b, d, r_tw; digest §5.4)");
+    t.note("modelling: both use m, g in the U1 feed-forward and κ = m/U1 in (20)–(25); the fuzzy output gains come from the actuator authority (m, g, b, d, r_tw; docs/PAPER.md §5.4)");
     computation_time(plan, &mut t)?;
     t.text("Ease of tuning", "not measurable", "-", "-", "");
     t.note("Sim 1 and the stand runs are deterministic; Sim 2 values are means over the seeds of Table 4");

@@ -1,5 +1,5 @@
 //! The configuration of [`HybridFuzzyPd`](super::HybridFuzzyPd): input scales (Table 3),
-//! output gains, readings and the three presets (digest §5.2–5.5).
+//! output gains, readings and the three presets (docs/PAPER.md §5.2–5.5).
 
 use serde::{Deserialize, Serialize};
 
@@ -8,7 +8,7 @@ use crate::control::{Kappa, PdConfig, PdGains};
 use crate::error::{Error, positive};
 use crate::model::QuadrotorParams;
 
-/// Input scale factors of one module (Erginer & Altuğ Table 3, fuzzy column; digest §5.5):
+/// Input scale factors of one module (Erginer & Altuğ Table 3, fuzzy column; docs/PAPER.md §5.5):
 /// e_n = sat(kp · e, ±1), ė_n = sat(kd · ė, ±1).
 ///
 /// Units are the inverse of the loop's error units: 1/m and s/m for position loops, 1/rad and
@@ -44,7 +44,7 @@ impl FuzzyScale {
     }
 }
 
-/// Output gains: what a module output of ±1 means (digest §5.4, "normalised output ±1 ↔
+/// Output gains: what a module output of ±1 means (docs/PAPER.md §5.4, "normalised output ±1 ↔
 /// actuator authority around hover"; the paper gives no output scaling).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -61,7 +61,7 @@ pub struct OutputGains {
 
 impl OutputGains {
     /// The actuator authority around hover for `params` and the per-rotor thrust ratio
-    /// `thrust_to_hover` (r_tw; digest §3.3 and §5.4).
+    /// `thrust_to_hover` (r_tw; docs/PAPER.md §3.3 and §5.4).
     #[must_use]
     pub fn authority(params: &QuadrotorParams, thrust_to_hover: f64) -> Self {
         let mg = params.mass * params.gravity;
@@ -75,7 +75,7 @@ impl OutputGains {
     }
 }
 
-/// Where φ_d and θ_d come from (digest §5.2).
+/// Where φ_d and θ_d come from (docs/PAPER.md §5.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum Reading {
     /// Reading A: φ_d, θ_d from the PD formulas (19)–(25) with the fuzzy-column gains; the x/y
@@ -87,19 +87,19 @@ pub enum Reading {
     B,
 }
 
-/// Which condition selects the near-ground altitude rule base (digest §5.4).
+/// Which condition selects the near-ground altitude rule base (docs/PAPER.md §5.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum AltitudeSwitch {
     /// z < threshold, as the paper's text says (default; `paper_symmetric`, `paper_literal`).
     /// Gives a slow "soft take-off" creep (1.14 s below 5 cm in Simulation 1).
     #[default]
     Height,
-    /// |z − z_d| < threshold ("more precise altitude control near zero error"; the digest's
-    /// alternative option, used by [`HybridConfig::reproduction`]).
+    /// |z − z_d| < threshold ("more precise altitude control near zero error"; the
+    /// alternative option of docs/PAPER.md §5.4, used by [`HybridConfig::reproduction`]).
     Error,
 }
 
-/// Parameters of [`HybridFuzzyPd`](crate::HybridFuzzyPd) (Erginer & Altuğ Table 3 fuzzy column; digest §5.2–5.5).
+/// Parameters of [`HybridFuzzyPd`](crate::HybridFuzzyPd) (Erginer & Altuğ Table 3 fuzzy column; docs/PAPER.md §5.2–5.5).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct HybridConfig {
@@ -116,16 +116,16 @@ pub struct HybridConfig {
     /// Roll scales, 1/rad and s/rad: (10, 0.1) (Table 3).
     pub roll: FuzzyScale,
     /// Pitch scales, 1/rad and s/rad: (10, 3) as printed, (10, 0.1) in the symmetric reading
-    /// (digest §5.5).
+    /// (docs/PAPER.md §5.5).
     pub pitch: FuzzyScale,
     /// x-motion scales (→ θ_d), 1/m and s/m: (0.7, 0.4) (Table 3, row "θ_d").
     pub x: FuzzyScale,
     /// y-motion scales (→ φ_d), 1/m and s/m: (0.4, 0.2) (Table 3, row "φ_d").
     pub y: FuzzyScale,
-    /// Reading A or B of the x/y loops (digest §5.2). Default B.
+    /// Reading A or B of the x/y loops (docs/PAPER.md §5.2). Default B.
     pub reading: Reading,
     /// Reading A only: x-loop PD gains of eq. (23) corrected, 1/s² and 1/s (scaled by κ):
-    /// (0.7, 0.4), the fuzzy-column numbers (digest §5.2).
+    /// (0.7, 0.4), the fuzzy-column numbers (docs/PAPER.md §5.2).
     pub reading_a_x: PdGains,
     /// Reading A only: y-loop PD gains of eqs. (19)–(20), 1/s² and 1/s: (0.4, 0.2).
     pub reading_a_y: PdGains,
@@ -140,10 +140,10 @@ pub struct HybridConfig {
     pub kappa: Kappa,
     /// φ_max = θ_max, rad: the output scale of the x/y modules in reading B and the tilt clamp
     /// in reading A. Unspecified by the paper: 20° in `paper_symmetric`/`paper_literal`
-    /// (digest §5.2; ≈ 7 s in Simulation 1, digest §8.1), 16° in
+    /// (docs/PAPER.md §5.2; ≈ 7 s in Simulation 1, docs/PAPER.md §8.1), 16° in
     /// [`reproduction`](Self::reproduction).
     pub max_tilt: f64,
-    /// r_tw used for the default output gains (digest §3.3): 2. Ignored when
+    /// r_tw used for the default output gains (docs/PAPER.md §3.3): 2. Ignored when
     /// [`output_gains`](Self::output_gains) is set.
     pub thrust_to_hover: f64,
     /// Explicit output gains; `None` (default) = [`OutputGains::authority`].
@@ -151,7 +151,7 @@ pub struct HybridConfig {
 }
 
 impl HybridConfig {
-    /// Table 3 as printed (digest §5.5): pitch scales (10, 3); desired-rate gains from the PD
+    /// Table 3 as printed (docs/PAPER.md §5.5): pitch scales (10, 3); desired-rate gains from the PD
     /// `paper_literal` preset.
     #[must_use]
     pub fn paper_literal() -> Self {
@@ -163,22 +163,22 @@ impl HybridConfig {
             altitude_threshold: 0.05,          // Erginer & Altuğ §3.2
             yaw: FuzzyScale::new(7.0, 1.0),    // Table 3
             roll: FuzzyScale::new(10.0, 0.1),  // Table 3
-            pitch: FuzzyScale::new(10.0, 3.0), // Table 3 ("3" is suspicious, digest §5.5)
+            pitch: FuzzyScale::new(10.0, 3.0), // Table 3 ("3" is suspicious, docs/PAPER.md §5.5)
             x: FuzzyScale::new(0.7, 0.4),      // Table 3, row "θ_d"
             y: FuzzyScale::new(0.4, 0.2),      // Table 3, row "φ_d"
             reading: Reading::B,
-            reading_a_x: PdGains::new(0.7, 0.4), // digest §5.2, reading A
+            reading_a_x: PdGains::new(0.7, 0.4), // docs/PAPER.md §5.2, reading A
             reading_a_y: PdGains::new(0.4, 0.2),
             rate_x: pd.x,
             rate_y: pd.y,
             kappa: Kappa::ThrustScaled,
-            max_tilt: 20f64.to_radians(), // digest §5.4
-            thrust_to_hover: 2.0,         // digest §3.3 (assumption)
+            max_tilt: 20f64.to_radians(), // docs/PAPER.md §5.4
+            thrust_to_hover: 2.0,         // docs/PAPER.md §3.3 (assumption)
             output_gains: None,
         }
     }
 
-    /// The symmetric reading (digest §5.5): pitch scales = roll scales (10, 0.1); desired-rate
+    /// The symmetric reading (docs/PAPER.md §5.5): pitch scales = roll scales (10, 0.1); desired-rate
     /// gains from the PD `paper_symmetric` preset (x = y = (0.45, 1)).
     #[must_use]
     pub fn paper_symmetric() -> Self {
@@ -194,14 +194,14 @@ impl HybridConfig {
     /// The preset the reproduction compares against the PD ([`ControllerKind::Fuzzy`]):
     /// [`paper_symmetric`](Self::paper_symmetric) with the two knobs the paper leaves
     /// unspecified calibrated to its stated Simulation-1 outcome ("x, y, z similar for both
-    /// controllers; both reach the goal in 7.1 s"; digest §8.1):
+    /// controllers; both reach the goal in 7.1 s"; docs/PAPER.md §8.1):
     ///
     /// * [`altitude_switch`](Self::altitude_switch) = [`AltitudeSwitch::Error`]: the near-ground
-    ///   rule base is selected by |z − z_d| < 0.05 m, the digest's alternative reading (§5.4).
+    ///   rule base is selected by |z − z_d| < 0.05 m, the alternative reading of docs/PAPER.md §5.4.
     ///   The literal "z < 0.05 m" holds the take-off at ≈ 0.04 m/s for 1.14 s, and that creep
     ///   alone makes RMS(fuzzy − PD) in z 0.40 m, whatever φ_max is.
     /// * [`max_tilt`](Self::max_tilt) = φ_max = θ_max = 16° ("an unspecified output scale",
-    ///   digest §5.2; 20° in the other presets).
+    ///   docs/PAPER.md §5.2; 20° in the other presets).
     ///
     /// Measured here (Simulation 1, RK4 1 ms, reading B; RMS of fuzzy − PD per axis, m):
     ///
@@ -214,7 +214,7 @@ impl HybridConfig {
     /// | `Error` | 14° | 0.288 | 0.332 | 0.149 | 8.07 s |
     /// | `Height` | any 10–20° | – | – | 0.400 | – |
     ///
-    /// 16° is the largest φ_max of the sweep with every axis below the digest's 0.35 m, and it
+    /// 16° is the largest φ_max of the sweep with every axis below the 0.35 m of docs/PAPER.md §8.1, and it
     /// keeps the reach time near the paper's 7.1 s. [`paper_symmetric`](Self::paper_symmetric)
     /// and [`paper_literal`](Self::paper_literal) keep the literal reading (z < 0.05 m, 20°).
     ///
@@ -222,7 +222,7 @@ impl HybridConfig {
     #[must_use]
     pub fn reproduction() -> Self {
         Self {
-            altitude_switch: AltitudeSwitch::Error, // digest §5.4, alternative option
+            altitude_switch: AltitudeSwitch::Error, // docs/PAPER.md §5.4, alternative option
             max_tilt: 16f64.to_radians(),           // calibrated, see the table above
             ..Self::paper_symmetric()
         }

@@ -1,5 +1,5 @@
 //! The hybrid fuzzy PD controller itself: six bound engines and the control law of
-//! Erginer & Altuğ §3.2 (digest §5.2–5.4).
+//! Erginer & Altuğ §3.2 (docs/PAPER.md §5.2–5.4).
 
 use fuzzy::Engine;
 
@@ -16,7 +16,7 @@ const MIN_TILT_COSINE: f64 = 1e-3;
 /// Smallest U1 used in κ = m/U1, N.
 const MIN_THRUST: f64 = 1e-6;
 
-/// The hybrid fuzzy PD controller of Erginer & Altuğ §3.2 (digest §5.2–5.5).
+/// The hybrid fuzzy PD controller of Erginer & Altuğ §3.2 (docs/PAPER.md §5.2–5.5).
 ///
 /// # Usage
 ///
@@ -49,7 +49,7 @@ const MIN_THRUST: f64 = 1e-6;
 /// # Structure
 ///
 /// Six modules, each a `fuzzy` engine with inputs (e, ė) normalised by the Table-3 scale factors
-/// and saturated to ±1, and output u ∈ [−1, 1] (digest §5.2–5.4):
+/// and saturated to ±1, and output u ∈ [−1, 1] (docs/PAPER.md §5.2–5.4):
 ///
 /// ```text
 /// e = actual − desired (every loop),  e_n = sat(K_p e), ė_n = sat(K_d ė)
@@ -64,7 +64,7 @@ const MIN_THRUST: f64 = 1e-6;
 /// ```
 ///
 /// The minus signs follow from the reconstructed Table 2: f has the sign of e + ė, and
-/// e = actual − desired (digest §5.3).
+/// e = actual − desired (docs/PAPER.md §5.3).
 ///
 /// All six modules share one normalised rule base (Table 1 sets with the P erratum, the
 /// reconstructed Table 2, min/min/max, bisector on 1001 points). Each ships as its own RON file
@@ -255,7 +255,7 @@ impl Controller for HybridFuzzyPd {
             c.altitude_high
         };
         let fz = self.eval(Module::Altitude, scale, e.z, ed.z)?;
-        // digest §5.4: U1 = m (g − G_z f_z)/(CθCφ).
+        // docs/PAPER.md §5.4: U1 = m (g − G_z f_z)/(CθCφ).
         let u1 = self.mass * (self.gravity - self.gains.altitude * fz) / tilt_cos;
         let kappa = match c.kappa {
             Kappa::ThrustScaled => self.mass / u1.max(MIN_THRUST),
@@ -264,7 +264,7 @@ impl Controller for HybridFuzzyPd {
 
         let (phi_d, phi_d_dot, theta_d, theta_d_dot) = match c.reading {
             Reading::B => {
-                // digest §5.2 reading B: φ_d = +φ_max f_y, θ_d = −θ_max f_x.
+                // docs/PAPER.md §5.2 reading B: φ_d = +φ_max f_y, θ_d = −θ_max f_x.
                 let fy = self.eval(Module::Y, c.y, e.y, ed.y)?;
                 let fx = self.eval(Module::X, c.x, e.x, ed.x)?;
                 // eqs. (21)/(24) corrected: the desired rates from the classical PD formulas.
@@ -282,7 +282,7 @@ impl Controller for HybridFuzzyPd {
             }
         };
 
-        // Attitude loops, e = actual − desired, U = −G f (digest §5.3–5.4).
+        // Attitude loops, e = actual − desired, U = −G f (docs/PAPER.md §5.3–5.4).
         let f_phi = self.eval(Module::Roll, c.roll, eta.x - phi_d, eta_dot.x - phi_d_dot)?;
         let f_theta = self.eval(
             Module::Pitch,

@@ -1,4 +1,4 @@
-//! The hybrid fuzzy PD controller of Erginer & Altuğ §3.2 (digest §5.2–5.5): the typed
+//! The hybrid fuzzy PD controller of Erginer & Altuğ §3.2 (docs/PAPER.md §5.2–5.5): the typed
 //! vocabulary of its modules, their rule files, the configuration and presets, and the
 //! controller (documented on [`HybridFuzzyPd`]).
 

@@ -1,5 +1,5 @@
 //! The typed vocabulary of the fuzzy modules: the Table-1 terms, the module inputs and output,
-//! and the six modules themselves (digest §5.2).
+//! and the six modules themselves (docs/PAPER.md §5.2).
 
 use fuzzy::typed::{TermSet, VariableSet};
 use serde::{Deserialize, Serialize};
@@ -14,7 +14,7 @@ pub enum Level {
     N,
     /// Zero (c = 0, σ = 0.015).
     Z,
-    /// Positive (c = +0.275, σ = 0.18; printed −0.275, digest §2).
+    /// Positive (c = +0.275, σ = 0.18; printed −0.275, docs/PAPER.md §2).
     P,
     /// Positive big (flat right shoulder from 0.7, σ = 0.18).
     Pb,
@@ -59,7 +59,7 @@ pub struct PdOutput {
     pub u: f64,
 }
 
-/// One of the six fuzzy modules (digest §5.2).
+/// One of the six fuzzy modules (docs/PAPER.md §5.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Module {
     /// Altitude: (z − z_d, ż − ż_d) → U1 (both altitude rule bases).
