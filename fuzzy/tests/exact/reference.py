@@ -29,7 +29,8 @@ clamped to the input universes (`out_of_range: Clamp`).
 
 Usage:
     python3 reference.py                 # write paper_reference.csv next to this script
-    python3 reference.py --selfcheck     # validate the method (numpy needed)
+    python3 reference.py --selfcheck     # validate the method (checks.py; numpy needed)
+    python3 reference.py --sampled 1001  # the CSV against 1001-point sampling (checks.py)
 See README.md beside this file.
 """
 
@@ -354,129 +355,6 @@ def write_csv(path=CSV, check_quad=True, limit=None):
           f"max mirror |f(e,de) + f(-e,-de)| over rows {sym}")
 
 
-# ---------------------------------------------------------------------------------------
-# Self-check and sampled comparison (numpy; an independent float64 code path)
-# ---------------------------------------------------------------------------------------
-
-def _np_gauss2(np, x, t):
-    ca, sa, cb, sb = t
-    v = np.ones_like(x)
-    if math.isfinite(ca):
-        v = np.where(x < ca, np.exp(-0.5 * ((x - ca) / sa) ** 2), v)
-    if math.isfinite(cb):
-        v = v * np.where(x > cb, np.exp(-0.5 * ((x - cb) / sb) ** 2), 1.0)
-    return v
-
-
-def _f64_gauss2(x, t):
-    ca, sa, cb, sb = t
-    v = 1.0
-    if x < ca:
-        v *= math.exp(-0.5 * ((x - ca) / sa) ** 2)
-    if x > cb:
-        v *= math.exp(-0.5 * ((x - cb) / sb) ** 2)
-    return v
-
-
-def sampled(np, e, de, n):
-    """Centroid and bisector from n samples including both ends (float64), as the crate's
-    Linear integration: exact integrals of the piecewise-linear interpolant, and the
-    bisector solved inside its crossing cell on that interpolant."""
-    (lo, hi), terms = OUTPUT
-    me = {k: _f64_gauss2(clamp(e, INPUTS["e"][0]), t) for k, t in INPUTS["e"][1].items()}
-    md = {k: _f64_gauss2(clamp(de, INPUTS["de"][0]), t) for k, t in INPUTS["de"][1].items()}
-    al = {k: 0.0 for k in terms}
-    for a, b, u in RULES:
-        al[u] = max(al[u], min(me[a], md[b]))
-    i = np.arange(n, dtype=np.float64)
-    x = lo + i * ((hi - lo) / (n - 1))
-    x[-1] = hi
-    mu = np.zeros(n)
-    for k, t in terms.items():
-        np.maximum(mu, np.minimum(al[k], _np_gauss2(np, x, t)), out=mu)
-    dx = (hi - lo) / (n - 1)
-    m0, m1, x0, x1 = mu[:-1], mu[1:], x[:-1], x[1:]
-    cells = 0.5 * dx * (m0 + m1)
-    area = float(np.sum(cells))
-    moment = float(np.sum(dx / 6 * (x0 * (2 * m0 + m1) + x1 * (m0 + 2 * m1))))
-    cum = np.cumsum(cells.astype(np.longdouble))
-    half = cum[-1] / 2
-    k = int(np.searchsorted(cum, half))
-    r = float(half - (cum[k - 1] if k > 0 else 0))  # area still missing inside cell k
-    a0, a1 = float(m0[k]), float(m1[k])
-    # area of the linear interpolant over [0, t dx]: dx (a0 t + (a1 - a0) t^2 / 2) = r
-    R = 2 * r / dx
-    t = R / (a0 + math.sqrt(a0 * a0 + (a1 - a0) * R))
-    return moment / area, float(x0[k]) + t * dx
-
-
-def selfcheck(n_brute, points):
-    import numpy as np
-
-    print(f"python {sys.version.split()[0]}, mpmath {mpmath.__version__}, "
-          f"numpy {np.__version__}, dps {mp.dps}")
-    print(f"controller: {len(RULES)} rules, output terms {list(OUTPUT[1])}")
-    t0 = time.time()
-    c, b, q = reference(0.0, 0.0)
-    print(f"(c) f(0, 0): centroid {mpmath.nstr(c, 5)}, bisector {mpmath.nstr(b, 5)}")
-    rng = random.Random(SEED + 1)
-    sym, qmax = mpf(0), q
-    for k in range(100):
-        e, de = (rng.uniform(-1, 1), rng.uniform(-1, 1)) if k < 60 else \
-            (rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05))
-        c1, b1, q1 = reference(e, de)
-        c2, b2, q2 = reference(-e, -de)
-        sym = max(sym, abs(c1 + c2), abs(b1 + b2))
-        qmax = max(qmax, q1, q2)
-    print(f"(b) symmetry, 100 random pairs: max |f(e,de) + f(-e,-de)| = {mpmath.nstr(sym, 3)}")
-    print(f"    closed form vs mp.quad, same 201 inputs: max |diff| = {mpmath.nstr(qmax, 3)}")
-    rows = inputs()
-    sub = rows[:: max(1, len(rows) // 40)][:40]
-    worst = mpf(0)
-    for e, de in sub:
-        c1, b1, _ = reference(e, de, check_quad=False)
-        with mp.workdps(DPS + 15):
-            c2, b2, _ = reference(e, de, check_quad=False)
-        worst = max(worst, abs(c1 - c2), abs(b1 - b2))
-    print(f"    dps {DPS} vs dps {DPS + 15}, 40 inputs: max |diff| = {mpmath.nstr(worst, 3)}")
-    # (a) brute force on a dense grid, float64, independent code path.
-    step = max(1, len(rows) // n_brute)
-    sub = rows[::step][:n_brute]
-    dc = db = 0.0
-    where = None
-    for e, de in sub:
-        cr, br, _ = reference(e, de, check_quad=False)
-        cs, bs = sampled(np, e, de, points)
-        d = max(abs(cs - float(cr)), abs(bs - float(br)))
-        if d > max(dc, db):
-            where = (e, de)
-        dc, db = max(dc, abs(cs - float(cr))), max(db, abs(bs - float(br)))
-    print(f"(a) {points}-point float64 grid, {len(sub)} inputs: max |diff| centroid {dc:.2e}, "
-          f"bisector {db:.2e} (worst at {where})")
-    print(f"selfcheck took {time.time() - t0:.0f} s")
-
-
-def compare_sampled(points):
-    """Max |difference| between the CSV and `points`-point sampling (the crate today)."""
-    import numpy as np
-
-    worst = {"all": [0.0, 0.0], "in-range": [0.0, 0.0]}
-    n = 0
-    with open(CSV) as f:
-        next(f)
-        for line in f:
-            e, de, c, b = map(float, line.split(","))
-            cs, bs = sampled(np, e, de, points)
-            n += 1
-            keys = ["all"] + (["in-range"] if abs(e) <= 1 and abs(de) <= 1 else [])
-            for k in keys:
-                worst[k][0] = max(worst[k][0], abs(cs - c))
-                worst[k][1] = max(worst[k][1], abs(bs - b))
-    for k, (c, b) in worst.items():
-        print(f"{points} points vs reference, {k} of {n} rows: "
-              f"max |diff| centroid {c:.2e}, bisector {b:.2e}")
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--selfcheck", action="store_true", help="validate the method")
@@ -491,8 +369,12 @@ def main():
     args = ap.parse_args()
     mp.dps = DPS
     if args.selfcheck:
+        from checks import selfcheck
+
         selfcheck(args.brute, args.points)
     elif args.sampled:
+        from checks import compare_sampled
+
         compare_sampled(args.sampled)
     else:
         write_csv(args.out, not args.no_quad, args.limit)
