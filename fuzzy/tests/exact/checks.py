@@ -70,13 +70,21 @@ def sampled(np, e, de, n):
     return moment / area, float(x0[k]) + t * dx
 
 
-def selfcheck(n_brute, points):
+def selfcheck(n_brute, points, only_brute=False):
     import numpy as np
 
     print(f"python {sys.version.split()[0]}, mpmath {mpmath.__version__}, "
           f"numpy {np.__version__}, dps {mp.dps}")
     print(f"controller: {len(RULES)} rules, output terms {list(OUTPUT[1])}")
     t0 = time.time()
+    rows = inputs()
+    if not only_brute:
+        _mp_checks(rows)
+    _brute(np, rows, n_brute, points)
+    print(f"selfcheck took {time.time() - t0:.0f} s")
+
+
+def _mp_checks(rows):
     c, b, q = reference(0.0, 0.0)
     print(f"(c) f(0, 0): centroid {mpmath.nstr(c, 5)}, bisector {mpmath.nstr(b, 5)}")
     rng = random.Random(SEED + 1)
@@ -90,7 +98,6 @@ def selfcheck(n_brute, points):
         qmax = max(qmax, q1, q2)
     print(f"(b) symmetry, 100 random pairs: max |f(e,de) + f(-e,-de)| = {mpmath.nstr(sym, 3)}")
     print(f"    closed form vs mp.quad, same 201 inputs: max |diff| = {mpmath.nstr(qmax, 3)}")
-    rows = inputs()
     sub = rows[:: max(1, len(rows) // 40)][:40]
     worst = mpf(0)
     for e, de in sub:
@@ -99,12 +106,17 @@ def selfcheck(n_brute, points):
             c2, b2, _ = reference(e, de, check_quad=False)
         worst = max(worst, abs(c1 - c2), abs(b1 - b2))
     print(f"    dps {DPS} vs dps {DPS + 15}, 40 inputs: max |diff| = {mpmath.nstr(worst, 3)}")
-    # (a) brute force on a dense grid, float64, independent code path.
+
+
+def _brute(np, rows, n_brute, points):
+    """(a) brute force on a dense grid, float64, independent code path."""
     step = max(1, len(rows) // n_brute)
     sub = rows[::step][:n_brute]
     dc = db = 0.0
     where = None
-    for e, de in sub:
+    for n, (e, de) in enumerate(sub):
+        if n % 10 == 0:
+            print(f"  {n}/{len(sub)}: max so far {dc:.2e}, {db:.2e}", file=sys.stderr, flush=True)
         cr, br, _ = reference(e, de, check_quad=False)
         cs, bs = sampled(np, e, de, points)
         d = max(abs(cs - float(cr)), abs(bs - float(br)))
@@ -113,25 +125,29 @@ def selfcheck(n_brute, points):
         dc, db = max(dc, abs(cs - float(cr))), max(db, abs(bs - float(br)))
     print(f"(a) {points}-point float64 grid, {len(sub)} inputs: max |diff| centroid {dc:.2e}, "
           f"bisector {db:.2e} (worst at {where})")
-    print(f"selfcheck took {time.time() - t0:.0f} s")
 
 
 def compare_sampled(points):
     """Max |difference| between the CSV and `points`-point sampling (the crate today)."""
     import numpy as np
 
-    worst = {"all": [0.0, 0.0], "in-range": [0.0, 0.0]}
-    n = 0
+    groups = {"all": lambda e, de: True,
+              "in range": lambda e, de: abs(e) <= 1 and abs(de) <= 1,
+              "|e|, |de| >= 0.1": lambda e, de: 0.1 <= abs(e) <= 1 and 0.1 <= abs(de) <= 1}
+    worst = {k: [0.0, 0.0, None, None, 0] for k in groups}
     with open(CSV) as f:
         next(f)
         for line in f:
             e, de, c, b = map(float, line.split(","))
             cs, bs = sampled(np, e, de, points)
-            n += 1
-            keys = ["all"] + (["in-range"] if abs(e) <= 1 and abs(de) <= 1 else [])
-            for k in keys:
-                worst[k][0] = max(worst[k][0], abs(cs - c))
-                worst[k][1] = max(worst[k][1], abs(bs - b))
-    for k, (c, b) in worst.items():
-        print(f"{points} points vs reference, {k} of {n} rows: "
-              f"max |diff| centroid {c:.2e}, bisector {b:.2e}")
+            for k, keep in groups.items():
+                if keep(e, de):
+                    w = worst[k]
+                    w[4] += 1
+                    if abs(cs - c) > w[0]:
+                        w[0], w[2] = abs(cs - c), (e, de)
+                    if abs(bs - b) > w[1]:
+                        w[1], w[3] = abs(bs - b), (e, de)
+    for k, (c, b, wc, wb, n) in worst.items():
+        print(f"{points} points vs reference, {k} ({n} rows): max |diff| centroid {c:.2e} "
+              f"at {wc}, bisector {b:.2e} at {wb}")

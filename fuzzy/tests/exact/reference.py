@@ -359,6 +359,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--selfcheck", action="store_true", help="validate the method")
     ap.add_argument("--brute", type=int, default=300, help="inputs for the dense-grid check")
+    ap.add_argument("--only-brute", action="store_true", help="selfcheck: dense grid only")
     ap.add_argument("--points", type=int, default=10_000_001, help="dense-grid points")
     ap.add_argument("--sampled", type=int, metavar="N",
                     help="compare the CSV with N-point sampling (the crate uses 1001)")
@@ -371,7 +372,7 @@ def main():
     if args.selfcheck:
         from checks import selfcheck
 
-        selfcheck(args.brute, args.points)
+        selfcheck(args.brute, args.points, args.only_brute)
     elif args.sampled:
         from checks import compare_sampled
 
