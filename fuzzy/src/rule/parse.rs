@@ -244,7 +244,11 @@ impl<'a> Parser<'a> {
                     ..
                 }) => n
                     .parse::<f64>()
-                    .map_err(|_| self.error("a weight (a number in [0, 1])"))?,
+                    .ok()
+                    // `1e309` overflows to ∞, which would print as `with inf` and not parse
+                    // back: a weight too large for an f64 is no number (found by fuzzing).
+                    .filter(|w| w.is_finite())
+                    .ok_or_else(|| self.error("a weight (a number in [0, 1])"))?,
                 _ => return Err(self.error("a weight (a number in [0, 1])")),
             };
             self.pos += 1;
