@@ -85,12 +85,44 @@ pub struct SensorConfig {
     pub delay: f64,
 }
 
+/// Longest delay line, in integration steps (2²⁰ ≈ 1 million: 17 min at 1 ms, about 100 MB
+/// of states when full): a pure delay is a few samples in practice, and anything longer would
+/// only hold the initial state.
+pub const MAX_DELAY_STEPS: usize = 1 << 20;
+
+/// Entries a [`DelayLine`] reserves up front; a longer line grows as it fills.
+const PREALLOCATED_DELAY: usize = 4096;
+
+/// The delay of `delay` seconds in steps of `dt`: 0 for no delay, else a whole multiple of
+/// `dt` of at most [`MAX_DELAY_STEPS`] steps.
+///
+/// # Errors
+/// [`Error::InvalidParameter`] naming `name` for a negative, non-finite, fractional or too
+/// long delay.
+pub(crate) fn delay_steps(name: &'static str, delay: f64, dt: f64) -> Result<usize, Error> {
+    non_negative(name, delay)?;
+    if delay == 0.0 {
+        return Ok(0);
+    }
+    let steps = steps_per(name, delay, dt)?;
+    if steps > MAX_DELAY_STEPS {
+        return Err(Error::InvalidParameter {
+            name,
+            value: delay,
+            reason: "must be at most 2^20 integration steps (delay / dt)",
+        });
+    }
+    Ok(steps)
+}
+
 /// A fixed-length delay line: `push` returns the value pushed `len` calls earlier (the first
-/// value until the line has filled). Allocation-free after construction.
+/// value until the line has filled). Memory grows with the pushes up to `len + 1` values;
+/// lines up to 4095 long are reserved up front and never allocate after construction.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DelayLine<T> {
     buf: VecDeque<T>,
     len: usize,
+    first: Option<T>,
 }
 
 impl<T: Copy> DelayLine<T> {
@@ -98,25 +130,27 @@ impl<T: Copy> DelayLine<T> {
     #[must_use]
     pub fn new(len: usize) -> Self {
         Self {
-            buf: VecDeque::with_capacity(len + 1),
+            buf: VecDeque::with_capacity(len.saturating_add(1).min(PREALLOCATED_DELAY)),
             len,
+            first: None,
         }
     }
 
     /// Pushes `value`, returns the delayed one.
     pub fn push(&mut self, value: T) -> T {
-        if self.buf.is_empty() {
-            for _ in 0..self.len {
-                self.buf.push_back(value);
-            }
-        }
+        let first = *self.first.get_or_insert(value);
         self.buf.push_back(value);
-        self.buf.pop_front().unwrap_or(value)
+        if self.buf.len() > self.len {
+            self.buf.pop_front().unwrap_or(value)
+        } else {
+            first
+        }
     }
 
     /// Empties the line.
     pub fn clear(&mut self) {
         self.buf.clear();
+        self.first = None;
     }
 }
 
@@ -137,7 +171,7 @@ impl Noisy {
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] for a negative variance, non-positive hold time, or a delay
-    /// that is not a whole multiple of `dt`.
+    /// that is not a whole multiple of `dt` or longer than [`MAX_DELAY_STEPS`] steps.
     pub fn new(config: &SensorConfig, dt: f64, seed: u64) -> Result<Self, Error> {
         let mut std_dev = 0.0;
         if let Some(n) = &config.noise {
@@ -145,12 +179,7 @@ impl Noisy {
             positive("sensor.noise.hold", n.hold)?;
             std_dev = n.variance.sqrt();
         }
-        non_negative("sensor.delay", config.delay)?;
-        let delay = if config.delay > 0.0 {
-            steps_per("sensor.delay", config.delay, dt)?
-        } else {
-            0
-        };
+        let delay = delay_steps("sensor.delay", config.delay, dt)?;
         Ok(Self {
             noise: config.noise.clone(),
             std_dev,
@@ -202,6 +231,38 @@ mod tests {
         assert_eq!([d.push(1), d.push(2), d.push(3), d.push(4)], [1, 1, 1, 2]);
         let mut z = DelayLine::new(0);
         assert_eq!(z.push(7), 7);
+    }
+
+    #[test]
+    fn a_long_delay_line_fills_lazily_and_keeps_its_semantics() {
+        let mut d = DelayLine::new(MAX_DELAY_STEPS);
+        assert!(d.buf.capacity() <= PREALLOCATED_DELAY);
+        assert_eq!(d.push(5u8), 5);
+        for k in 0..10_000u32 {
+            assert_eq!(d.push(u8::try_from(k % 200).unwrap()), 5);
+        }
+        assert!(d.buf.capacity() < 20_000, "grew with the pushes only");
+        d.clear();
+        assert_eq!(d.push(9), 9, "a cleared line starts from its next value");
+    }
+
+    #[test]
+    fn an_absurd_delay_is_a_typed_error() {
+        // Before the limit, 1e6 s at 1 ms reserved 10^9 states (96 GB) and aborted.
+        let cfg = SensorConfig {
+            noise: None,
+            delay: 1e6,
+        };
+        let e = Noisy::new(&cfg, 0.001, 0).unwrap_err();
+        assert!(
+            matches!(e, Error::InvalidParameter { name: "sensor.delay", value, .. } if value == 1e6),
+            "{e}"
+        );
+        let ok = SensorConfig {
+            noise: None,
+            delay: 1.0,
+        };
+        assert!(Noisy::new(&ok, 0.001, 0).is_ok());
     }
 
     #[test]

@@ -3,7 +3,43 @@
 use serde::{Deserialize, Serialize};
 
 use crate::control::Setpoint;
+use crate::error::Error;
 use crate::model::{Command, State, StateField};
+
+/// Samples reserved up front by [`Trajectory::with_capacity`]; longer runs grow as they record.
+pub(crate) const PREALLOCATED_SAMPLES: usize = 1 << 16;
+
+/// Most samples one run may record (2²¹ ≈ 2.1 million, about 560 MB, 35 min at 1 kHz):
+/// a longer run must record every n-th step (`record_every`).
+pub(crate) const MAX_SAMPLES: usize = 1 << 21;
+
+/// Samples a run of `steps` steps records every `record_every` steps (both ends included).
+///
+/// # Errors
+/// [`Error::InvalidParameter`] naming `record_every` when it is 0, or `duration` when the
+/// run would record more than [`MAX_SAMPLES`] samples.
+pub(crate) fn recorded_samples(
+    steps: usize,
+    record_every: usize,
+    duration: f64,
+) -> Result<usize, Error> {
+    if record_every == 0 {
+        return Err(Error::InvalidParameter {
+            name: "record_every",
+            value: 0.0,
+            reason: "must be at least 1",
+        });
+    }
+    let samples = steps / record_every + 1;
+    if samples > MAX_SAMPLES {
+        return Err(Error::InvalidParameter {
+            name: "duration",
+            value: duration,
+            reason: "records more than 2^21 samples: raise record_every or shorten the run",
+        });
+    }
+    Ok(samples)
+}
 
 /// Samples of one run, recorded every `record_every` integration steps (1 kHz by default).
 ///
@@ -32,9 +68,11 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
-    /// An empty trajectory with room for `n` samples.
+    /// An empty trajectory with room for `n` samples, of which at most 65 536 are reserved
+    /// up front (so a huge `n` cannot abort on allocation); more grow as they are pushed.
     #[must_use]
     pub fn with_capacity(scenario: &str, controller: &str, setpoint: Setpoint, n: usize) -> Self {
+        let n = n.min(PREALLOCATED_SAMPLES);
         Self {
             scenario: scenario.to_owned(),
             controller: controller.to_owned(),
@@ -103,5 +141,39 @@ impl Trajectory {
             .iter()
             .map(|s| (s.position - self.setpoint.position).norm())
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_huge_capacity_is_not_preallocated() {
+        // Before the cap this asked for 2^40 samples (≈ 290 TB) and aborted the process.
+        let t = Trajectory::with_capacity("s", "c", Setpoint::default(), 1 << 40);
+        assert!(t.t.capacity() >= 1000 && t.t.capacity() <= PREALLOCATED_SAMPLES);
+        assert!(t.state.capacity() <= PREALLOCATED_SAMPLES);
+    }
+
+    #[test]
+    fn recorded_samples_are_bounded() {
+        assert_eq!(recorded_samples(20_000, 1, 20.0).unwrap(), 20_001);
+        assert_eq!(recorded_samples(20_000, 3, 20.0).unwrap(), 6_667);
+        assert!(matches!(
+            recorded_samples(1, 0, 20.0),
+            Err(Error::InvalidParameter {
+                name: "record_every",
+                ..
+            })
+        ));
+        assert!(matches!(
+            recorded_samples(100_000_000, 1, 1e5),
+            Err(Error::InvalidParameter {
+                name: "duration",
+                ..
+            })
+        ));
+        assert!(recorded_samples(100_000_000, 1000, 1e5).is_ok());
     }
 }

@@ -8,7 +8,7 @@ use crate::error::{Error, positive, steps_per};
 use crate::integrate::Integrator;
 use crate::model::{Actuation, Actuator, Dynamics, Mixer, State};
 use crate::sense::{Noisy, Sensor};
-use crate::trajectory::Trajectory;
+use crate::trajectory::{Trajectory, recorded_samples};
 
 /// Runs `s` on `dynamics` with `controller`; see [`Scenario::run`].
 pub(crate) fn run<D, C>(s: &Scenario, dynamics: &D, controller: &mut C) -> Result<Trajectory, Error>
@@ -18,13 +18,7 @@ where
 {
     positive("dt", s.dt)?;
     let steps = steps_per("duration", s.duration, s.dt)?;
-    if s.record_every == 0 {
-        return Err(Error::InvalidParameter {
-            name: "record_every",
-            value: 0.0,
-            reason: "must be at least 1",
-        });
-    }
+    let samples = recorded_samples(steps, s.record_every, s.duration)?;
     let mixer = Mixer::new(&s.params, &s.model.limits)?;
     let mut actuator = Actuator::new(mixer, &s.params, s.model.motor_lag)?;
     let mut sensor = Noisy::new(&s.sensor, s.dt, s.seed)?;
@@ -44,12 +38,7 @@ where
         }
     };
     controller.reset();
-    let mut traj = Trajectory::with_capacity(
-        &s.name,
-        controller.name(),
-        s.setpoint,
-        steps / s.record_every + 1,
-    );
+    let mut traj = Trajectory::with_capacity(&s.name, controller.name(), s.setpoint, samples);
     let mut x = s.initial.to_vector();
     let mut command = crate::model::Command::default();
     for k in 0..=steps {

@@ -11,8 +11,8 @@ use crate::control::{Controller, Setpoint};
 use crate::error::{Error, non_negative, positive, steps_per};
 use crate::integrate::{Integrator, IntegratorKind};
 use crate::model::{Command, Dynamics, State};
-use crate::sense::DelayLine;
-use crate::trajectory::Trajectory;
+use crate::sense::{DelayLine, delay_steps};
+use crate::trajectory::{Trajectory, recorded_samples};
 
 /// Physical assumptions for the stand (the paper gives none; digest §8.3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -71,6 +71,40 @@ pub struct Disturbance {
 }
 
 impl DisturbanceSchedule {
+    /// Checks the schedule: finite start times (in any order: each pulse draws its sign in
+    /// list order), a non-negative finite length and a finite amplitude.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `disturbances.times`, `disturbances.duration` or
+    /// `disturbances.amplitude`.
+    ///
+    /// # Examples
+    /// ```
+    /// use quadrotor::scenario::DisturbanceSchedule;
+    /// let mut d = DisturbanceSchedule { times: vec![3.0, 6.0], duration: 0.2, amplitude: 0.1, seed: 4 };
+    /// assert!(d.validate().is_ok());
+    /// d.times.push(f64::NAN);
+    /// assert!(d.validate().is_err());
+    /// ```
+    pub fn validate(&self) -> Result<(), Error> {
+        if let Some(&t) = self.times.iter().find(|t| !t.is_finite()) {
+            return Err(Error::InvalidParameter {
+                name: "disturbances.times",
+                value: t,
+                reason: "must be finite",
+            });
+        }
+        non_negative("disturbances.duration", self.duration)?;
+        if !self.amplitude.is_finite() {
+            return Err(Error::InvalidParameter {
+                name: "disturbances.amplitude",
+                value: self.amplitude,
+                reason: "must be finite",
+            });
+        }
+        Ok(())
+    }
+
     /// The pulses, signs drawn from the seed (identical for every controller).
     #[must_use]
     pub fn events(&self) -> Vec<Disturbance> {
@@ -245,20 +279,12 @@ impl StandScenario {
         if let Some(tau) = c.motor_lag {
             positive("stand.motor_lag", tau)?;
         }
-        non_negative("stand.command_delay", c.command_delay)?;
         let steps = steps_per("duration", self.duration, self.dt)?;
         let control_every = steps_per("control_period", self.control_period, self.dt)?;
-        let delay = if c.command_delay > 0.0 {
-            steps_per("stand.command_delay", c.command_delay, self.dt)?
-        } else {
-            0
-        };
-        if self.record_every == 0 {
-            return Err(Error::InvalidParameter {
-                name: "record_every",
-                value: 0.0,
-                reason: "must be at least 1",
-            });
+        let delay = delay_steps("stand.command_delay", c.command_delay, self.dt)?;
+        let samples = recorded_samples(steps, self.record_every, self.duration)?;
+        if let Some(d) = &self.disturbances {
+            d.validate()?;
         }
         let events = self
             .disturbances
@@ -269,12 +295,7 @@ impl StandScenario {
         let setpoint = Setpoint::hold(Vector3::zeros(), self.target_yaw);
         let mut line = DelayLine::new(delay);
         controller.reset();
-        let mut traj = Trajectory::with_capacity(
-            &self.name,
-            controller.name(),
-            setpoint,
-            steps / self.record_every + 1,
-        );
+        let mut traj = Trajectory::with_capacity(&self.name, controller.name(), setpoint, samples);
         let mut x = SVector::<f64, 3>::new(self.initial_yaw, 0.0, 0.0);
         let mut command = Command::default();
         for k in 0..=steps {

@@ -1,0 +1,93 @@
+//! Hostile scenario files end in a typed error naming the field, never in an abort
+//! (issue 14, D4 and I5): before the fixes, each of the first three aborted the test
+//! process with SIGABRT on a multi-gigabyte allocation.
+
+use quadrotor::{Error, PdController, Scenario, StandPd, StandScenario};
+
+fn invalid(e: &Error) -> (&'static str, f64) {
+    match e {
+        Error::InvalidParameter { name, value, .. } => (name, *value),
+        other => panic!("expected InvalidParameter, got {other}"),
+    }
+}
+
+#[test]
+fn a_1e5_second_flight_is_refused_not_preallocated() {
+    let mut s = Scenario::simulation1();
+    s.duration = 1e5; // 10^8 samples at 1 kHz: 9.6 GB of trajectory
+    let mut pd = PdController::paper_symmetric(&s.params).unwrap();
+    let e = s.run(&mut pd).unwrap_err();
+    assert_eq!(invalid(&e), ("duration", 1e5));
+    assert!(e.to_string().contains("record_every"), "{e}");
+}
+
+#[test]
+fn a_1e6_second_sensor_delay_is_refused() {
+    let mut s = Scenario::simulation1();
+    s.duration = 0.01;
+    s.sensor.delay = 1e6;
+    let mut pd = PdController::paper_symmetric(&s.params).unwrap();
+    let e = s.run(&mut pd).unwrap_err();
+    assert_eq!(invalid(&e), ("sensor.delay", 1e6));
+}
+
+#[test]
+fn a_1e6_second_stand_command_delay_is_refused() {
+    let mut s = StandScenario::experiment1();
+    s.duration = 0.01;
+    s.stand.command_delay = 1e6;
+    let mut pd = StandPd::experiment1(s.stand.u4_max).unwrap();
+    let e = s.run(&mut pd).unwrap_err();
+    assert_eq!(invalid(&e), ("stand.command_delay", 1e6));
+}
+
+#[test]
+fn a_long_but_allowed_delay_still_runs() {
+    // 0.5 s of delay on a 0.2 s run: the controller only ever sees the initial state.
+    let mut s = StandScenario::experiment1();
+    s.duration = 0.2;
+    s.stand.command_delay = 0.5;
+    let mut pd = StandPd::experiment1(s.stand.u4_max).unwrap();
+    let run = s.run(&mut pd).unwrap();
+    assert_eq!(run.len(), 201);
+    assert!(
+        run.signal(quadrotor::StateField::Yaw)
+            .iter()
+            .all(|&y| y == 0.0)
+    );
+}
+
+#[test]
+fn a_bad_disturbance_schedule_is_refused_by_name() {
+    let base = StandScenario::experiment4();
+    let mut pd = StandPd::experiment1(base.stand.u4_max).unwrap();
+    let mut nan_time = base.clone();
+    nan_time.disturbances.as_mut().unwrap().times[1] = f64::NAN;
+    let e = nan_time.run(&mut pd).unwrap_err();
+    assert_eq!(invalid(&e).0, "disturbances.times");
+    let mut inf_amp = base.clone();
+    inf_amp.disturbances.as_mut().unwrap().amplitude = f64::INFINITY;
+    assert_eq!(
+        invalid(&inf_amp.run(&mut pd).unwrap_err()).0,
+        "disturbances.amplitude"
+    );
+    let mut neg_len = base;
+    neg_len.disturbances.as_mut().unwrap().duration = -0.2;
+    assert_eq!(
+        invalid(&neg_len.run(&mut pd).unwrap_err()).0,
+        "disturbances.duration"
+    );
+}
+
+#[test]
+fn a_scenario_file_with_a_huge_delay_loads_then_fails_typed() {
+    let text = include_str!("../scenarios/simulation2a.ron").replace("delay: 0.0", "delay: 1e6");
+    let s = Scenario::from_ron_str(&text).unwrap();
+    let mut pd = PdController::paper_symmetric(&s.params).unwrap();
+    let e = s.run(&mut pd).unwrap_err();
+    assert_eq!(invalid(&e).0, "sensor.delay");
+    assert!(
+        e.to_string().contains("= 1000000.0 "),
+        "Debug float format: {e}"
+    );
+}
