@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{Controller, Setpoint, wrap_angle};
-use crate::error::{Error, positive};
+use crate::error::{Error, non_negative, positive};
 use crate::model::{Command, QuadrotorParams, State};
 
 /// Proportional and derivative gain of one loop; units per loop are given on [`PdConfig`].
@@ -112,14 +112,36 @@ const MIN_THRUST: f64 = 1e-6;
 impl PdController {
     /// A PD controller for a vehicle of `params`, labelled `name` in reports.
     ///
+    /// Every gain must be finite and non-negative: with the sign convention above (errors
+    /// `actual − desired` in the position loops, `desired − actual` in eq. (17)), a positive
+    /// gain is stabilising and a negative one makes its loop diverge.
+    ///
     /// # Errors
-    /// [`Error::InvalidParameter`] for invalid params or a max tilt outside (0, 90°).
+    /// [`Error::InvalidParameter`] for invalid params, a negative or non-finite gain (named
+    /// e.g. `pitch.kd`) or a max tilt outside (0, 90°).
     pub fn new(
         config: PdConfig,
         params: &QuadrotorParams,
         name: impl Into<String>,
     ) -> Result<Self, Error> {
         params.validate()?;
+        let c = &config;
+        for (name, gain) in [
+            ("z.kp", c.z.kp),
+            ("z.kd", c.z.kd),
+            ("x.kp", c.x.kp),
+            ("x.kd", c.x.kd),
+            ("y.kp", c.y.kp),
+            ("y.kd", c.y.kd),
+            ("roll.kp", c.roll.kp),
+            ("roll.kd", c.roll.kd),
+            ("pitch.kp", c.pitch.kp),
+            ("pitch.kd", c.pitch.kd),
+            ("yaw.kp", c.yaw.kp),
+            ("yaw.kd", c.yaw.kd),
+        ] {
+            non_negative(name, gain)?;
+        }
         positive("max_tilt", config.max_tilt)?;
         if config.max_tilt >= std::f64::consts::FRAC_PI_2 {
             return Err(Error::InvalidParameter {
@@ -246,6 +268,37 @@ mod tests {
         let far = Setpoint::hold(Vector3::new(0.0, -1e6, 0.0), 0.0);
         let c = pd.update(&s, &far, 0.001).unwrap();
         assert!((c.u2 - 31.8 * 30f64.to_radians()).abs() < 1e-9, "{c:?}");
+    }
+
+    #[test]
+    fn invalid_gains_are_rejected_by_name() {
+        // Before the check, a NaN gain surfaced as `Diverged` at t = 0 and a negative one
+        // diverged silently.
+        let p = QuadrotorParams::os4();
+        let with = |f: fn(&mut PdConfig)| {
+            let mut cfg = PdConfig::paper_symmetric();
+            f(&mut cfg);
+            PdController::new(cfg, &p, "x")
+        };
+        assert!(matches!(
+            with(|c| c.pitch.kd = f64::NAN),
+            Err(Error::InvalidParameter {
+                name: "pitch.kd",
+                ..
+            })
+        ));
+        assert!(matches!(
+            with(|c| c.z.kp = -2.0),
+            Err(Error::InvalidParameter { name: "z.kp", value, .. }) if value == -2.0
+        ));
+        assert!(matches!(
+            with(|c| c.yaw.kp = f64::INFINITY),
+            Err(Error::InvalidParameter { name: "yaw.kp", .. })
+        ));
+        assert!(
+            with(|c| c.x.kd = 0.0).is_ok(),
+            "a zero gain switches a term off"
+        );
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! Yaw-only PD for the gimbal test stand (Erginer & Altuğ §5; digest §8.3, experiment 1).
 
 use super::{Controller, Setpoint, wrap_angle};
-use crate::error::{Error, positive};
+use crate::error::{Error, non_negative, positive};
 use crate::model::{Command, State};
 
 /// Yaw PD working in degrees with a stick output, as on the paper's test stand (digest §8.3):
@@ -27,8 +27,11 @@ impl StandPd {
     /// in N m (OS4 with r_tw = 2: 0.153, digest §3.3).
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] for a non-positive scale or authority.
+    /// [`Error::InvalidParameter`] for a negative or non-finite gain (e = ψ_d − ψ, so a
+    /// positive gain is stabilising) or a non-positive scale or authority.
     pub fn new(kp: f64, kd: f64, full_scale: f64, u4_max: f64) -> Result<Self, Error> {
+        non_negative("kp", kp)?;
+        non_negative("kd", kd)?;
         positive("full_scale", full_scale)?;
         positive("u4_max", u4_max)?;
         Ok(Self {
@@ -69,6 +72,18 @@ impl Controller for StandPd {
 mod tests {
     use super::*;
     use nalgebra::Vector3;
+
+    #[test]
+    fn gains_are_validated() {
+        assert!(matches!(
+            StandPd::new(f64::NAN, 1.0, 100.0, 0.153),
+            Err(Error::InvalidParameter { name: "kp", .. })
+        ));
+        assert!(matches!(
+            StandPd::new(5.0, -1.0, 100.0, 0.153),
+            Err(Error::InvalidParameter { name: "kd", .. })
+        ));
+    }
 
     #[test]
     fn stick_is_percent_and_saturates() {
