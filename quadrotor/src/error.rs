@@ -10,7 +10,10 @@ use std::path::PathBuf;
 #[non_exhaustive]
 pub enum Error {
     /// The state became non-finite (NaN or ±∞); the run was stopped at time `t`.
-    #[error("state diverged at t = {t} s: `{field}` is not finite")]
+    ///
+    /// Numbers in the messages of this enum use Rust's `Debug` float formatting: `1.5`, but
+    /// `1e300` rather than 301 digits.
+    #[error("state diverged at t = {t:?} s: `{field}` is not finite")]
     Diverged {
         /// Simulation time of the first non-finite sample, s.
         t: f64,
@@ -56,7 +59,7 @@ pub enum Error {
         error: fuzzy::EvalError,
     },
     /// A parameter is outside its valid range.
-    #[error("parameter `{name}` = {value} is invalid: {reason}")]
+    #[error("parameter `{name}` = {value:?} is invalid: {reason}")]
     InvalidParameter {
         /// The parameter's name as it appears in the configuration.
         name: &'static str,
@@ -130,6 +133,28 @@ mod tests {
             message: "x".into(),
         };
         assert_eq!(e.to_string(), "a.ron:3:7: x");
+    }
+
+    #[test]
+    fn huge_and_tiny_numbers_print_short() {
+        // Display of f64 prints 1e300 as 301 digits; the messages use the exponent form.
+        let e = Error::Diverged {
+            t: 1e300,
+            field: "position.x",
+        };
+        assert_eq!(
+            e.to_string(),
+            "state diverged at t = 1e300 s: `position.x` is not finite"
+        );
+        let e = Error::InvalidParameter {
+            name: "duration",
+            value: -1e-300,
+            reason: "must be positive and finite",
+        };
+        assert_eq!(
+            e.to_string(),
+            "parameter `duration` = -1e-300 is invalid: must be positive and finite"
+        );
     }
 
     #[test]
