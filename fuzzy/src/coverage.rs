@@ -17,6 +17,10 @@ use crate::Engine;
 /// Most grid points evaluated by one check (about four million).
 const MAX_GRID: usize = 1 << 22;
 
+/// Most gap flags (bits, one per output and grid point) held at once: 4 MiB. Engines with
+/// more outputs than fit are checked in several passes over the grid, a few outputs each.
+const MAX_FLAGS: usize = 1 << 25;
+
 /// The result of [`Engine::coverage`]: every gap found on the grid.
 ///
 /// # Examples
@@ -215,36 +219,51 @@ impl Engine {
             })
             .collect();
         let outputs = self.outputs().len();
-        let mut gap = vec![vec![false; total]; outputs];
+        // Memory is bounded (issue 14, I4): one bit per grid point for `per_pass` outputs,
+        // never all outputs × the grid as bytes.
+        let per_pass = (MAX_FLAGS / total).clamp(1, outputs.max(1));
+        let mut flags = Bits::new(per_pass * total);
         let mut scratch = self.scratch();
         let mut x = vec![0.0; n];
         let mut out = vec![0.0; outputs];
         let mut index = vec![0usize; n];
-        for flat in 0..total {
-            for (d, k) in index.iter().enumerate() {
-                x[d] = axes[d][*k];
-            }
-            // A gap makes evaluation fail (no rule fired); the aggregated sets tell which output.
-            let _ = self.evaluate_into(&x, &mut scratch, &mut out);
-            for (o, g) in gap.iter_mut().enumerate() {
-                let height = scratch.aggregate(o).iter().fold(0.0f64, |m, &s| m.max(s));
-                g[flat] = height.partial_cmp(&threshold) != Some(core::cmp::Ordering::Greater);
-            }
-            increment(&mut index, p);
-        }
         let names: Vec<String> = inputs.iter().map(|v| v.name.clone()).collect();
         let mut gaps = Vec::new();
-        for (o, g) in gap.iter_mut().enumerate() {
-            for (lo, hi, points) in boxes(g, n, p) {
-                let region = (0..n)
-                    .map(|d| (names[d].clone(), axes[d][lo[d]]..=axes[d][hi[d]]))
-                    .collect();
-                gaps.push(Gap {
-                    output: o,
-                    variable: self.outputs()[o].name.clone(),
-                    region,
-                    points,
-                });
+        for first in (0..outputs).step_by(per_pass) {
+            let chunk = per_pass.min(outputs - first);
+            flags.clear();
+            index.fill(0);
+            for flat in 0..total {
+                for (d, k) in index.iter().enumerate() {
+                    x[d] = axes[d][*k];
+                }
+                // A gap makes evaluation fail (no rule fired); the aggregated sets tell which
+                // output.
+                let _ = self.evaluate_into(&x, &mut scratch, &mut out);
+                for c in 0..chunk {
+                    let height = scratch
+                        .aggregate(first + c)
+                        .iter()
+                        .fold(0.0f64, |m, &s| m.max(s));
+                    if height.partial_cmp(&threshold) != Some(core::cmp::Ordering::Greater) {
+                        flags.set(c * total + flat);
+                    }
+                }
+                increment(&mut index, p);
+            }
+            for c in 0..chunk {
+                let o = first + c;
+                for (lo, hi, points) in boxes(&mut flags, c * total, total, n, p) {
+                    let region = (0..n)
+                        .map(|d| (names[d].clone(), axes[d][lo[d]]..=axes[d][hi[d]]))
+                        .collect();
+                    gaps.push(Gap {
+                        output: o,
+                        variable: self.outputs()[o].name.clone(),
+                        region,
+                        points,
+                    });
+                }
             }
         }
         Coverage {
@@ -293,14 +312,41 @@ fn each_in(lo: &[usize], hi: &[usize], mut f: impl FnMut(&[usize]) -> bool) -> b
     }
 }
 
-/// Greedy boxes covering the set points of `set` (consumed): each box grows along one input
-/// after the other while the whole new slab is set.
-fn boxes(set: &mut [bool], n: usize, p: usize) -> Vec<(Vec<usize>, Vec<usize>, usize)> {
+/// A fixed-size set of bits.
+struct Bits(Vec<u64>);
+
+impl Bits {
+    fn new(len: usize) -> Self {
+        Bits(vec![0; len.div_ceil(64)])
+    }
+    fn get(&self, i: usize) -> bool {
+        self.0[i / 64] & (1 << (i % 64)) != 0
+    }
+    fn set(&mut self, i: usize) {
+        self.0[i / 64] |= 1 << (i % 64);
+    }
+    fn unset(&mut self, i: usize) {
+        self.0[i / 64] &= !(1 << (i % 64));
+    }
+    fn clear(&mut self) {
+        self.0.fill(0);
+    }
+}
+
+/// Greedy boxes covering the set points of the grid stored at `base..base + total` of `set`
+/// (consumed): each box grows along one input after the other while the whole new slab is
+/// set.
+fn boxes(
+    set: &mut Bits,
+    base: usize,
+    total: usize,
+    n: usize,
+    p: usize,
+) -> Vec<(Vec<usize>, Vec<usize>, usize)> {
     let mut found = Vec::new();
-    let total = set.len();
     let mut start = vec![0usize; n];
     for f0 in 0..total {
-        if set[f0] {
+        if set.get(base + f0) {
             let lo = start.clone();
             let mut hi = lo.clone();
             for d in 0..n {
@@ -308,7 +354,7 @@ fn boxes(set: &mut [bool], n: usize, p: usize) -> Vec<(Vec<usize>, Vec<usize>, u
                     let (mut slab_lo, mut slab_hi) = (lo.clone(), hi.clone());
                     slab_lo[d] = hi[d] + 1;
                     slab_hi[d] = hi[d] + 1;
-                    if !each_in(&slab_lo, &slab_hi, |i| set[flat(i, p)]) {
+                    if !each_in(&slab_lo, &slab_hi, |i| set.get(base + flat(i, p))) {
                         break;
                     }
                     hi[d] += 1;
@@ -316,7 +362,7 @@ fn boxes(set: &mut [bool], n: usize, p: usize) -> Vec<(Vec<usize>, Vec<usize>, u
             }
             let mut points = 0;
             each_in(&lo, &hi, |i| {
-                set[flat(i, p)] = false;
+                set.unset(base + flat(i, p));
                 points += 1;
                 true
             });
@@ -334,16 +380,21 @@ mod tests {
     #[test]
     fn boxes_cover_exactly_the_set_points() {
         // 4 × 4 grid, an L-shaped set.
+        // Stored after another grid of 16 points (all set), which must stay untouched.
         let p = 4;
-        let mut set = vec![false; 16];
-        for (r, c) in [(0, 0), (0, 1), (1, 0), (1, 1), (2, 0), (3, 3)] {
-            set[r * p + c] = true;
+        let mut set = Bits::new(32);
+        for i in 0..16 {
+            set.set(i);
         }
-        let b = boxes(&mut set, 2, p);
+        for (r, c) in [(0, 0), (0, 1), (1, 0), (1, 1), (2, 0), (3, 3)] {
+            set.set(16 + r * p + c);
+        }
+        let b = boxes(&mut set, 16, 16, 2, p);
         assert_eq!(b.iter().map(|x| x.2).sum::<usize>(), 6);
         assert_eq!(b[0], (vec![0, 0], vec![2, 0], 3));
         assert_eq!(b[1], (vec![0, 1], vec![1, 1], 2));
         assert_eq!(b[2], (vec![3, 3], vec![3, 3], 1));
-        assert!(set.iter().all(|s| !s));
+        assert!((16..32).all(|i| !set.get(i)));
+        assert!((0..16).all(|i| set.get(i)));
     }
 }
