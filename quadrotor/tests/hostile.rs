@@ -43,18 +43,20 @@ fn a_1e6_second_stand_command_delay_is_refused() {
 
 #[test]
 fn a_long_but_allowed_delay_still_runs() {
-    // 0.5 s of delay on a 0.2 s run: the controller only ever sees the initial state.
-    let mut s = StandScenario::experiment1();
-    s.duration = 0.2;
-    s.stand.command_delay = 0.5;
-    let mut pd = StandPd::experiment1(s.stand.u4_max).unwrap();
-    let run = s.run(&mut pd).unwrap();
-    assert_eq!(run.len(), 201);
-    assert!(
-        run.signal(quadrotor::StateField::Yaw)
-            .iter()
-            .all(|&y| y == 0.0)
-    );
+    // A delay longer than the run: the stand only ever gets the first command, so 0.3 s
+    // and 0.5 s of delay give the same 0.2 s run (the line is filled lazily, not reserved).
+    let run_with = |delay: f64| {
+        let mut s = StandScenario::experiment1();
+        s.duration = 0.2;
+        s.stand.command_delay = delay;
+        let mut pd = StandPd::experiment1(s.stand.u4_max).unwrap();
+        s.run(&mut pd).unwrap()
+    };
+    let (a, b) = (run_with(0.3), run_with(0.5));
+    assert_eq!(a.len(), 201);
+    assert_eq!(a.state, b.state);
+    let yaw = a.signal(quadrotor::StateField::Yaw);
+    assert!(yaw[200] > yaw[0], "the first (full) command does act: {}", yaw[200]);
 }
 
 #[test]
