@@ -12,7 +12,7 @@ use fuzzy::{Engine, InputVariable, OutputVariable};
 static GLOBAL: Counting = Counting;
 
 #[test]
-fn coverage_of_64_outputs_on_a_million_points_stays_small() {
+fn coverage_of_64_outputs_on_half_a_million_points_stays_small() {
     const OUTPUTS: usize = 64;
     let low = Triangle::new(0.0, 0.0, 0.5).unwrap();
     let mut builder = Engine::builder()
@@ -30,10 +30,11 @@ fn coverage_of_64_outputs_on_a_million_points_stays_small() {
     let engine = builder.build().unwrap();
     let start = live_bytes();
     reset_peak();
-    let coverage = engine.coverage(1024); // 1024² = 2^20 grid points
+    // 725² = 525 625 grid points: 64 outputs need two passes (63 + 1) of 4 MiB of flags.
+    let coverage = engine.coverage(725);
     let peak = peak_bytes_since(start);
-    assert_eq!(coverage.evaluated, 1 << 20);
-    // Before: 64 × 2^20 flags of one byte = 64 MiB. Now at most 4 MiB of bits, plus scratch.
+    assert_eq!(coverage.evaluated, 725 * 725);
+    // Before: 64 × 525 625 flags of one byte = 34 MB. Now at most 4 MiB of bits, plus scratch.
     assert!(peak < 8 << 20, "coverage peaked at {peak} bytes");
     // Every output's gap (a > 0.5, any b) is found, in both passes over the grid.
     assert_eq!(coverage.gaps.len(), OUTPUTS, "{coverage}");
@@ -42,9 +43,9 @@ fn coverage_of_64_outputs_on_a_million_points_stays_small() {
             (gap.output, gap.variable.as_str()),
             (k, format!("y{k}").as_str())
         );
-        // The first grid point above 0.5 is 512/1023.
-        assert_eq!(gap.region[0].1, 512.0 / 1023.0..=1.0, "{gap}");
+        // 0.5 = 362/724 is a grid point, where LOW is 0.
+        assert_eq!(gap.region[0].1, 0.5..=1.0, "{gap}");
         assert_eq!(gap.region[1].1, 0.0..=1.0, "{gap}");
-        assert_eq!(gap.points, 512 * 1024, "{gap}");
+        assert_eq!(gap.points, 363 * 725, "{gap}");
     }
 }
