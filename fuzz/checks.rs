@@ -81,9 +81,10 @@ fn check_rows(engine: &Engine, rows: &[Vec<f64>], what: &str) {
                     output.is_some_and(|v| matches!(v.fallback, Fallback::Error | Fallback::Hold)),
                     "{what}: NoRuleFired for `{variable}`, whose fallback is a value"
                 );
-                // The other outputs are still written; those that did fire are checked.
+                // The other outputs are still written: those whose set is not empty are
+                // checked (an output that did not fire keeps an unspecified value).
                 for (o, &y) in out.iter().enumerate() {
-                    if y.is_finite() {
+                    if scratch.aggregate(o).iter().any(|&m| m > 0.0) {
                         check_output(engine, o, y, what);
                     }
                 }
