@@ -101,7 +101,14 @@ pub(crate) fn steps_per(name: &'static str, period: f64, dt: f64) -> Result<usiz
     positive(name, period)?;
     let ratio = period / dt;
     let n = ratio.round();
-    if n < 1.0 || (ratio - n).abs() > 1e-6 * n.max(1.0) || n > 1e9 {
+    if n > 1e9 {
+        return Err(Error::InvalidParameter {
+            name,
+            value: period,
+            reason: "needs more than 10^9 integration steps of dt",
+        });
+    }
+    if n < 1.0 || (ratio - n).abs() > 1e-6 * n.max(1.0) {
         return Err(Error::InvalidParameter {
             name,
             value: period,
@@ -163,5 +170,7 @@ mod tests {
         assert!(steps_per("p", 0.0015, 0.001).is_err());
         assert!(steps_per("p", 0.0, 0.001).is_err());
         assert!(steps_per("p", f64::NAN, 0.001).is_err());
+        let e = steps_per("duration", 20.0, 1e-300).unwrap_err();
+        assert!(e.to_string().contains("10^9 integration steps"), "{e}");
     }
 }

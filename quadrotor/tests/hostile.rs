@@ -56,7 +56,11 @@ fn a_long_but_allowed_delay_still_runs() {
     assert_eq!(a.len(), 201);
     assert_eq!(a.state, b.state);
     let yaw = a.signal(quadrotor::StateField::Yaw);
-    assert!(yaw[200] > yaw[0], "the first (full) command does act: {}", yaw[200]);
+    assert!(
+        yaw[200] > yaw[0],
+        "the first (full) command does act: {}",
+        yaw[200]
+    );
 }
 
 #[test]
@@ -92,4 +96,24 @@ fn a_scenario_file_with_a_huge_delay_loads_then_fails_typed() {
         e.to_string().contains("= 1000000.0 "),
         "Debug float format: {e}"
     );
+}
+
+#[test]
+fn a_byte_order_mark_is_skipped() {
+    // Before, `\u{feff}` gave "1:1: Expected opening `(` for struct `Scenario`".
+    let text = format!("\u{feff}{}", include_str!("../scenarios/simulation1.ron"));
+    assert_eq!(
+        Scenario::from_ron_str(&text).unwrap(),
+        Scenario::simulation1()
+    );
+}
+
+#[test]
+fn too_many_steps_say_so() {
+    let mut s = Scenario::simulation1();
+    s.dt = 1e-300;
+    let mut pd = PdController::paper_symmetric(&s.params).unwrap();
+    let e = s.run(&mut pd).unwrap_err();
+    assert_eq!(invalid(&e).0, "duration");
+    assert!(e.to_string().contains("10^9 integration steps"), "{e}");
 }

@@ -15,6 +15,8 @@ fn options() -> ron::Options {
 
 /// Parses `text`, reporting errors against `path`.
 pub(crate) fn parse<T: DeserializeOwned>(text: &str, path: &Path) -> Result<T, Error> {
+    // Editors on Windows may start a UTF-8 file with a byte-order mark; RON does not allow it.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     options().from_str(text).map_err(|e| Error::Config {
         path: path.to_path_buf(),
         line: e.span.start.line,
