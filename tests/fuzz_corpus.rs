@@ -2,6 +2,9 @@
 //! same checks the libFuzzer targets run (`fuzz/checks.rs`), on the stable toolchain, so CI
 //! keeps every seed and every minimised crash reproducer passing.
 
+// Test code: a missing corpus is a test failure.
+#![allow(clippy::unwrap_used, clippy::panic)]
+
 #[path = "../fuzz/checks.rs"]
 mod checks;
 

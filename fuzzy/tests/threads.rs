@@ -8,9 +8,11 @@ use fuzzy::Engine;
 
 const THREADS: usize = 8;
 
-fn paper_engine() -> Engine {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/paper_pd.ron");
-    Engine::load(path).unwrap()
+fn paper_engine() -> Result<Engine, fuzzy::LoadError> {
+    Engine::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/paper_pd.ron"
+    ))
 }
 
 /// 4 225 rows on [−1.2, 1.2]² (some outside the universe, clamped), 65 × 65.
@@ -21,7 +23,11 @@ fn rows() -> Vec<[f64; 2]> {
         .collect()
 }
 
-fn evaluate_all(engine: &Engine, rows: &[[f64; 2]], start: usize) -> Vec<u64> {
+fn evaluate_all(
+    engine: &Engine,
+    rows: &[[f64; 2]],
+    start: usize,
+) -> Result<Vec<u64>, fuzzy::EvalError> {
     // Each thread walks the rows from its own starting point, so that the threads work on
     // different rows at the same time; results are stored in row order.
     let mut scratch = engine.scratch();
@@ -29,12 +35,10 @@ fn evaluate_all(engine: &Engine, rows: &[[f64; 2]], start: usize) -> Vec<u64> {
     let mut bits = vec![0u64; rows.len()];
     for k in 0..rows.len() {
         let i = (start + k) % rows.len();
-        engine
-            .evaluate_into(&rows[i], &mut scratch, &mut out)
-            .unwrap();
+        engine.evaluate_into(&rows[i], &mut scratch, &mut out)?;
         bits[i] = out[0].to_bits();
     }
-    bits
+    Ok(bits)
 }
 
 #[test]
@@ -42,9 +46,9 @@ fn eight_threads_sharing_one_engine_match_one_thread_bit_for_bit() {
     fn assert_send_sync<T: Send + Sync>() {}
     assert_send_sync::<Engine>();
 
-    let engine = Arc::new(paper_engine());
+    let engine = Arc::new(paper_engine().unwrap());
     let rows = Arc::new(rows());
-    let reference = evaluate_all(&engine, &rows, 0);
+    let reference = evaluate_all(&engine, &rows, 0).unwrap();
     // The reference is not trivial: the paper controller's output varies over the grid.
     let distinct: std::collections::BTreeSet<u64> = reference.iter().copied().collect();
     assert!(distinct.len() > 1000, "{} distinct outputs", distinct.len());
@@ -58,7 +62,7 @@ fn eight_threads_sharing_one_engine_match_one_thread_bit_for_bit() {
                 barrier.wait();
                 let mut all = Vec::new();
                 for round in 0..3 {
-                    all.push(evaluate_all(&engine, &rows, t * 531 + round * 97));
+                    all.push(evaluate_all(&engine, &rows, t * 531 + round * 97).unwrap());
                 }
                 all
             })

@@ -7,7 +7,7 @@ use quadrotor::{Error, PdController, Scenario, StandPd, StandScenario};
 fn invalid(e: &Error) -> (&'static str, f64) {
     match e {
         Error::InvalidParameter { name, value, .. } => (name, *value),
-        other => panic!("expected InvalidParameter, got {other}"),
+        other => unreachable!("expected InvalidParameter, got {other}"),
     }
 }
 
