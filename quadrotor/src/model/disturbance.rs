@@ -5,6 +5,8 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 
+use crate::error::{Error, non_negative};
+
 /// Yaw-torque pulses τ_d = s_k A for `duration` s at each of `times`, with seeded random signs
 /// s_k = ±1 (docs/PAPER.md §8.3, experiment 4).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -32,6 +34,40 @@ pub struct Disturbance {
 }
 
 impl DisturbanceSchedule {
+    /// Checks the schedule: finite start times (in any order: each pulse draws its sign in
+    /// list order), a non-negative finite length and a finite amplitude.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `disturbances.times`, `disturbances.duration` or
+    /// `disturbances.amplitude`.
+    ///
+    /// # Examples
+    /// ```
+    /// use quadrotor::DisturbanceSchedule;
+    /// let mut d = DisturbanceSchedule { times: vec![3.0, 6.0], duration: 0.2, amplitude: 0.1, seed: 4 };
+    /// assert!(d.validate().is_ok());
+    /// d.times.push(f64::NAN);
+    /// assert!(d.validate().is_err());
+    /// ```
+    pub fn validate(&self) -> Result<(), Error> {
+        if let Some(&t) = self.times.iter().find(|t| !t.is_finite()) {
+            return Err(Error::InvalidParameter {
+                name: "disturbances.times",
+                value: t,
+                reason: "must be finite",
+            });
+        }
+        non_negative("disturbances.duration", self.duration)?;
+        if !self.amplitude.is_finite() {
+            return Err(Error::InvalidParameter {
+                name: "disturbances.amplitude",
+                value: self.amplitude,
+                reason: "must be finite",
+            });
+        }
+        Ok(())
+    }
+
     /// The pulses, signs drawn from the seed (identical for every controller).
     #[must_use]
     pub fn events(&self) -> Vec<Disturbance> {
