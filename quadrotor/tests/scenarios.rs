@@ -87,9 +87,10 @@ fn invalid_numerics_are_rejected() {
 
 #[test]
 fn divergence_stops_the_run_and_names_the_field() {
-    // Positive feedback in pitch: the vehicle flips and θ → ±90° makes the Euler kinematics blow up.
+    // Negative gains are now refused (issue 14, I5): a derivative gain far too large for the
+    // 1 ms step makes the sampled pitch loop unstable instead, and the vehicle blows up.
     let mut cfg = PdConfig::paper_symmetric();
-    cfg.pitch = PdGains::new(-31.8, -10.0);
+    cfg.pitch = PdGains::new(31.8, 1e5);
     let mut s = Scenario::simulation1();
     s.model.limits.saturation = quadrotor::Saturation::Off;
     let mut pd = PdController::new(cfg, &s.params, "unstable").unwrap();
