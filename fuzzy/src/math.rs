@@ -21,6 +21,22 @@ mod imp {
     pub fn cos(x: f64) -> f64 {
         x.cos()
     }
+    #[inline]
+    pub fn sin(x: f64) -> f64 {
+        x.sin()
+    }
+    #[inline]
+    pub fn acos(x: f64) -> f64 {
+        x.acos()
+    }
+    #[inline]
+    pub fn ln(x: f64) -> f64 {
+        x.ln()
+    }
+    #[inline]
+    pub fn expm1(x: f64) -> f64 {
+        x.exp_m1()
+    }
 }
 
 #[cfg(not(feature = "std"))]
@@ -41,7 +57,35 @@ mod imp {
     pub fn cos(x: f64) -> f64 {
         libm::cos(x)
     }
+    #[inline]
+    pub fn sin(x: f64) -> f64 {
+        libm::sin(x)
+    }
+    #[inline]
+    pub fn acos(x: f64) -> f64 {
+        libm::acos(x)
+    }
+    #[inline]
+    pub fn ln(x: f64) -> f64 {
+        libm::log(x)
+    }
+    #[inline]
+    pub fn expm1(x: f64) -> f64 {
+        libm::expm1(x)
+    }
+}
+
+/// The error function (`core` and `std` have none: libm in both builds).
+#[inline]
+pub(crate) fn erf(x: f64) -> f64 {
+    libm::erf(x)
+}
+
+/// The complementary error function 1 − erf(x), accurate in the tail.
+#[inline]
+pub(crate) fn erfc(x: f64) -> f64 {
+    libm::erfc(x)
 }
 
 #[allow(unused_imports)]
-pub(crate) use imp::{cos, exp, powf, sqrt};
+pub(crate) use imp::{acos, cos, exp, expm1, ln, powf, sin, sqrt};

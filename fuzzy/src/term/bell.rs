@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, positive};
+use super::integral::{Piece, Pieces, Span, emit};
 use super::shape::{Compat, Foreign};
 
 /// A generalized bell: flat near `center`, with sides whose steepness `slope` sets.
@@ -89,6 +90,13 @@ impl Bell {
     fn unit(&self, x: f64) -> f64 {
         let u = ((x - self.center) / self.width).abs();
         1.0 / (1.0 + crate::math::powf(u, 2.0 * self.slope))
+    }
+}
+
+impl Pieces for Bell {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        emit(sink, f64::NEG_INFINITY, self.center, Piece::Numeric);
+        emit(sink, self.center, f64::INFINITY, Piece::Numeric);
     }
 }
 

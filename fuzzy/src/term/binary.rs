@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::finite;
+use super::integral::{Pieces, Span, constant, emit};
 use super::shape::{Compat, Foreign};
 
 /// A crisp edge: 1 from `start` (inclusive) towards `direction`, 0 on the other side.
@@ -94,6 +95,15 @@ impl Binary {
             x <= self.start
         };
         if inside { 1.0 } else { 0.0 }
+    }
+}
+
+impl Pieces for Binary {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        let (h, s) = (self.height, self.start);
+        let (left, right) = if self.direction > s { (0.0, h) } else { (h, 0.0) };
+        emit(sink, f64::NEG_INFINITY, s, constant(left));
+        emit(sink, s, f64::INFINITY, constant(right));
     }
 }
 

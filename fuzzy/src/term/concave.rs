@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, span};
+use super::integral::{Piece, Pieces, Span, emit};
 use super::shape::{Compat, Foreign};
 
 /// A concave edge: a hyperbola that reaches ½ at `inflection` and 1 at `end`.
@@ -108,6 +109,13 @@ impl Concave {
         } else {
             (i - e) / ((i - e) + (x - e))
         }
+    }
+}
+
+impl Pieces for Concave {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        emit(sink, f64::NEG_INFINITY, self.end, Piece::Numeric);
+        emit(sink, self.end, f64::INFINITY, Piece::Numeric);
     }
 }
 

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::unit;
+use super::integral::{Pieces, Span, constant, emit};
 use super::shape::{Compat, Foreign};
 
 /// The same degree everywhere.
@@ -52,6 +53,12 @@ impl Constant {
     #[inline]
     fn unit(&self, _x: f64) -> f64 {
         self.value
+    }
+}
+
+impl Pieces for Constant {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        emit(sink, f64::NEG_INFINITY, f64::INFINITY, constant(self.height * self.value));
     }
 }
 

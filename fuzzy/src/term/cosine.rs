@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, positive};
+use super::integral::{Piece, Pieces, Span, constant, emit};
 use super::shape::{Compat, Foreign};
 
 /// A raised cosine: one period of a cosine, centred on `center`, over `width`.
@@ -84,6 +85,17 @@ impl Cosine {
             // cos ≥ −1, so the result is in [0, 1].
             0.5 * (1.0 + crate::math::cos(2.0 * PI * d / self.width))
         }
+    }
+}
+
+impl Pieces for Cosine {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        let (h, c, w) = (self.height, self.center, self.width);
+        let piece = Piece::Cos { h, c, w };
+        emit(sink, f64::NEG_INFINITY, c - 0.5 * w, constant(0.0));
+        emit(sink, c - 0.5 * w, c, piece);
+        emit(sink, c, c + 0.5 * w, piece);
+        emit(sink, c + 0.5 * w, f64::INFINITY, constant(0.0));
     }
 }
 

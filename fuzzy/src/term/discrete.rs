@@ -5,6 +5,7 @@ use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
+use super::integral::{Pieces, Span, constant, emit, line};
 use super::shape::{Compat, Foreign, Positional};
 
 /// A piecewise-linear shape through (x, y) points, constant beyond the first and last.
@@ -139,6 +140,22 @@ impl Positional for Discrete {
             v.push(self.height);
         }
         v
+    }
+}
+
+impl Pieces for Discrete {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        let h = self.height;
+        let (Some(&(x0, y0)), Some(&(xn, yn))) = (self.points.first(), self.points.last()) else {
+            return;
+        };
+        emit(sink, f64::NEG_INFINITY, x0, constant(h * y0));
+        for w in self.points.windows(2) {
+            if let [(xa, ya), (xb, yb)] = *w {
+                emit(sink, xa, xb, line(xa, h * ya, h * (yb - ya) / (xb - xa)));
+            }
+        }
+        emit(sink, xn, f64::INFINITY, constant(h * yn));
     }
 }
 

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, positive};
+use super::integral::{Piece, Pieces, Span, emit};
 use super::shape::{Compat, Foreign};
 
 /// exp(−(d/σ)²/2), the Gaussian of a distance `d` from the mean.
@@ -80,6 +81,13 @@ impl Gaussian {
     #[inline]
     fn unit(&self, x: f64) -> f64 {
         tail(x - self.mean, self.sd)
+    }
+}
+
+impl Pieces for Gaussian {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        let piece = Piece::Gauss { h: self.height, m: self.mean, s: self.sd };
+        emit(sink, f64::NEG_INFINITY, f64::INFINITY, piece);
     }
 }
 

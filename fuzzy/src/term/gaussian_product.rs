@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::gaussian::tail;
+use super::integral::{Piece, Pieces, Span, constant, emit};
 use super::shape::{Compat, Foreign};
 
 /// A two-sided Gaussian: 1 between the means, with a Gaussian tail on each side.
@@ -154,6 +155,31 @@ fn side(
             param: sd_name,
             value: sd,
         })
+    }
+}
+
+impl Pieces for GaussianProduct {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        let Self { mean_a: c1, sd_a: s1, mean_b: c2, sd_b: s2, height: h } = *self;
+        let left = Piece::Gauss { h, m: c1, s: s1 };
+        let right = Piece::Gauss { h, m: c2, s: s2 };
+        if c1 <= c2 {
+            emit(sink, f64::NEG_INFINITY, c1, left);
+            emit(sink, c1, c2, constant(h));
+            emit(sink, c2, f64::INFINITY, right);
+        } else {
+            // Overlapping tails (both means finite): the product of two Gaussians is one,
+            // 1/s² = 1/s₁² + 1/s₂², m = s²(c₁/s₁² + c₂/s₂²), scaled by
+            // exp(−(c₁ − c₂)²/(2(s₁² + s₂²))).
+            let (p1, p2) = (1.0 / (s1 * s1), 1.0 / (s2 * s2));
+            let s = crate::math::sqrt(1.0 / (p1 + p2));
+            let m = (c1 * p1 + c2 * p2) / (p1 + p2);
+            let d = c1 - c2;
+            let k = crate::math::exp(-0.5 * d * d / (s1 * s1 + s2 * s2));
+            emit(sink, f64::NEG_INFINITY, c2, left);
+            emit(sink, c2, c1, Piece::Gauss { h: h * k, m, s });
+            emit(sink, c1, f64::INFINITY, right);
+        }
     }
 }
 

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, span};
+use super::integral::{Pieces, Span, constant, emit, line};
 use super::shape::{Compat, Foreign};
 
 /// A linear edge: 0 at `start`, 1 at `end`, constant beyond them; rising if
@@ -108,6 +109,17 @@ impl Ramp {
         } else {
             (start - x) / (start - end)
         }
+    }
+}
+
+impl Pieces for Ramp {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        let Self { start, end, height: h } = *self;
+        let (lo, hi) = (start.min(end), start.max(end));
+        let (left, right) = if start < end { (0.0, h) } else { (h, 0.0) };
+        emit(sink, f64::NEG_INFINITY, lo, constant(left));
+        emit(sink, lo, hi, line(start, 0.0, h / (end - start)));
+        emit(sink, hi, f64::INFINITY, constant(right));
     }
 }
 

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, lt};
+use super::integral::{Pieces, Span, constant, emit};
 use super::shape::{Compat, Foreign};
 
 /// A rectangle: 1 on \[`start`, `end`\], 0 elsewhere.
@@ -79,6 +80,14 @@ impl Rectangle {
         } else {
             0.0
         }
+    }
+}
+
+impl Pieces for Rectangle {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        emit(sink, f64::NEG_INFINITY, self.start, constant(0.0));
+        emit(sink, self.start, self.end, constant(self.height));
+        emit(sink, self.end, f64::INFINITY, constant(0.0));
     }
 }
 

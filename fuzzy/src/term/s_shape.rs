@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, lt, span};
+use super::integral::{Piece, Pieces, Span, constant, emit};
 use super::shape::{Compat, Foreign};
 
 /// The S-spline from 0 at `a` to 1 at `b`, for a < b and x not NaN.
@@ -193,6 +194,38 @@ impl ZShape {
     #[inline]
     fn unit(&self, x: f64) -> f64 {
         z_curve(x, self.start, self.end)
+    }
+}
+
+/// The two quadratic pieces of an S-edge (`rising`) or a Z-edge from `a` to `b`, height `h`:
+/// 2h·t² up to the midpoint and h − 2h·(1 − t)² after (t = (x − a)/(b − a)), or their
+/// complements.
+pub(crate) fn s_pieces(sink: &mut dyn FnMut(Span), a: f64, b: f64, h: f64, rising: bool) {
+    let w = b - a;
+    let mid = a + 0.5 * w;
+    let k = 2.0 * h / (w * w);
+    let (lo, hi) = if rising {
+        ([0.0, 0.0, k], [h, 0.0, -k])
+    } else {
+        ([h, 0.0, -k], [0.0, 0.0, k])
+    };
+    emit(sink, a, mid, Piece::Poly { x0: a, c: lo });
+    emit(sink, mid, b, Piece::Poly { x0: b, c: hi });
+}
+
+impl Pieces for SShape {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        emit(sink, f64::NEG_INFINITY, self.start, constant(0.0));
+        s_pieces(sink, self.start, self.end, self.height, true);
+        emit(sink, self.end, f64::INFINITY, constant(self.height));
+    }
+}
+
+impl Pieces for ZShape {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        emit(sink, f64::NEG_INFINITY, self.start, constant(self.height));
+        s_pieces(sink, self.start, self.end, self.height, false);
+        emit(sink, self.end, f64::INFINITY, constant(0.0));
     }
 }
 

@@ -316,6 +316,14 @@ macro_rules! shapes {
                 }
             }
 
+            /// The shape's smooth pieces, left to right, covering ℝ (see `integral`).
+            pub(crate) fn pieces(&self, sink: &mut dyn FnMut(super::integral::Span)) {
+                use super::integral::Pieces;
+                match self {
+                    $(Shape::$variant(s) => s.pieces(sink),)+
+                }
+            }
+
             /// The shape's height (its peak degree), in (0, 1].
             #[must_use]
             pub fn height(&self) -> f64 {

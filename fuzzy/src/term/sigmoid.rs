@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, non_zero};
+use super::integral::{Piece, Pieces, Span, emit};
 use super::shape::{Compat, Foreign};
 
 /// The logistic function 1 / (1 + exp(−z)); 0 at z = −∞, 1 at z = +∞, never NaN for
@@ -281,6 +282,35 @@ impl SigmoidProduct {
     #[inline]
     fn unit(&self, x: f64) -> f64 {
         logistic(self.rising * (x - self.left)) * logistic(self.falling * (x - self.right))
+    }
+}
+
+// No elementary closed form for ∫x·μ of a sigmoid (it needs the dilogarithm), nor for the
+// products and differences: they are integrated numerically, split where they bend most.
+impl Pieces for Sigmoid {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        emit(sink, f64::NEG_INFINITY, self.inflection, Piece::Numeric);
+        emit(sink, self.inflection, f64::INFINITY, Piece::Numeric);
+    }
+}
+
+/// Numeric pieces split at the sorted points `at`.
+fn numeric_split(sink: &mut dyn FnMut(Span), a: f64, b: f64) {
+    let (lo, hi) = (a.min(b), a.max(b));
+    emit(sink, f64::NEG_INFINITY, lo, Piece::Numeric);
+    emit(sink, lo, hi, Piece::Numeric);
+    emit(sink, hi, f64::INFINITY, Piece::Numeric);
+}
+
+impl Pieces for SigmoidDifference {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        numeric_split(sink, self.left, self.right);
+    }
+}
+
+impl Pieces for SigmoidProduct {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        numeric_split(sink, self.left, self.right);
     }
 }
 

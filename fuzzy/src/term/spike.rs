@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, positive};
+use super::integral::{Piece, Pieces, Span, emit};
 use super::shape::{Compat, Foreign};
 
 /// A spike: a sharp exponential peak at `center`.
@@ -74,6 +75,14 @@ impl Spike {
     fn unit(&self, x: f64) -> f64 {
         // 10·d first, then / w: 10 / w could overflow to inf for a tiny w, and inf · 0 is NaN.
         crate::math::exp(-(10.0 * (x - self.center) / self.width).abs())
+    }
+}
+
+impl Pieces for Spike {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        let (h, c, k) = (self.height, self.center, 10.0 / self.width);
+        emit(sink, f64::NEG_INFINITY, c, Piece::Exp { h, x0: c, k });
+        emit(sink, c, f64::INFINITY, Piece::Exp { h, x0: c, k: -k });
     }
 }
 

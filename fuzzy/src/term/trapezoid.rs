@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, le, lt, span};
+use super::integral::{Pieces, Span, constant, emit, line};
 use super::shape::{Compat, Foreign};
 
 /// A trapezoid: 0 at `a`, rising linearly to 1 at `b`, 1 up to `c`, falling to 0 at `d`.
@@ -113,6 +114,17 @@ impl Trapezoid {
         } else {
             (d - x) / (d - c)
         }
+    }
+}
+
+impl Pieces for Trapezoid {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        let Self { a, b, c, d, height: h } = *self;
+        emit(sink, f64::NEG_INFINITY, a, constant(0.0));
+        emit(sink, a, b, line(a, 0.0, h / (b - a)));
+        emit(sink, b, c, constant(h));
+        emit(sink, c, d, line(d, 0.0, -h / (d - c)));
+        emit(sink, d, f64::INFINITY, constant(0.0));
     }
 }
 

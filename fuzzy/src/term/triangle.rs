@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, le, lt, span};
+use super::integral::{Pieces, Span, constant, emit, line};
 use super::shape::{Compat, Foreign};
 
 /// A triangle: 0 at `a`, rising linearly to 1 at `b`, falling linearly to 0 at `c`.
@@ -103,6 +104,16 @@ impl Triangle {
         } else {
             (c - x) / (c - b)
         }
+    }
+}
+
+impl Pieces for Triangle {
+    fn pieces(&self, sink: &mut dyn FnMut(Span)) {
+        let Self { a, b, c, height: h } = *self;
+        emit(sink, f64::NEG_INFINITY, a, constant(0.0));
+        emit(sink, a, b, line(a, 0.0, h / (b - a)));
+        emit(sink, b, c, line(c, 0.0, -h / (c - b)));
+        emit(sink, c, f64::INFINITY, constant(0.0));
     }
 }
 
