@@ -104,6 +104,12 @@ impl Centroid {
 }
 
 impl Defuzzifier for Centroid {
+    fn supports_exact(&self) -> bool {
+        true
+    }
+    fn defuzzify_exact(&self, set: &super::ExactSet<'_>) -> Option<f64> {
+        set.centroid()
+    }
     fn defuzzify(&self, grid: &Grid, samples: &[f64]) -> Option<f64> {
         let s = samples.get(..grid.len()).unwrap_or(samples);
         let m = s.len();

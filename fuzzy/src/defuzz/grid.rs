@@ -25,6 +25,9 @@ pub enum Placement {
     /// `n` cell midpoints, x_i = min + (i + ½)·(max − min)/n, as fuzzylite's integral
     /// defuzzifiers (midpoint rectangle rule). Needs `n ≥ 1`.
     Midpoints,
+    /// No points: the aggregated set is integrated exactly, piece by piece between its
+    /// breakpoints (see [`Sampling::exact`]); `points` is ignored. Not a [`Grid`].
+    Exact,
 }
 
 /// How an output universe is sampled: number of points and their placement.
@@ -45,8 +48,10 @@ pub enum Placement {
 #[serde(default, deny_unknown_fields)]
 pub struct Sampling {
     /// Number of sample points; at least [`Sampling::min_points`] of the placement.
-    /// Cost per evaluation is linear in it; 1001 (the default) keeps a centroid or bisector
-    /// within about 1e-6 of the exact value for smooth sets on a unit universe.
+    /// Cost per evaluation is linear in it, and the error of a centroid or bisector falls
+    /// as dx²: at 1001 points on \[−1, 1\] the paper controller (whose narrow output term
+    /// has σ = 0.006, three samples per σ) is off by up to 2.2e-4 (bisector) and 9e-5
+    /// (centroid); use [`Sampling::exact`] where that matters.
     pub points: usize,
     /// Where the points sit.
     pub placement: Placement,
@@ -114,7 +119,39 @@ impl Sampling {
         }
     }
 
-    /// The fewest points a placement allows: 2 with both ends, 1 for midpoints.
+    /// Exact integration of the aggregated set instead of a grid (RON
+    /// `sampling: (placement: Exact)`): for Mamdani outputs with Maximum aggregation and
+    /// Minimum or AlgebraicProduct implication, and the built-in defuzzifiers (any mode of
+    /// [`Centroid`](super::Centroid) and [`Bisector`](super::Bisector) gives the exact
+    /// centroid and half-area point). Other combinations are a build error naming them.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use fuzzy::defuzz::{Placement, Sampling};
+    ///
+    /// assert_eq!(Sampling::exact().placement, Placement::Exact);
+    /// assert!(Sampling::Exact.is_exact());
+    /// ```
+    #[must_use]
+    pub const fn exact() -> Sampling {
+        Sampling {
+            points: 1001,
+            placement: Placement::Exact,
+        }
+    }
+
+    /// [`Sampling::exact`], spelled as the RON files spell it.
+    #[allow(non_upper_case_globals)]
+    pub const Exact: Sampling = Sampling::exact();
+
+    /// Whether this is [`Sampling::exact`] (any `points`).
+    #[must_use]
+    pub const fn is_exact(&self) -> bool {
+        matches!(self.placement, Placement::Exact)
+    }
+
+    /// The fewest points a placement allows: 2 with both ends, 1 for midpoints, 0 exact.
     ///
     /// # Examples
     ///
@@ -129,6 +166,7 @@ impl Sampling {
         match placement {
             Placement::Endpoints => 2,
             Placement::Midpoints => 1,
+            Placement::Exact => 0,
         }
     }
 }
@@ -153,6 +191,9 @@ pub enum GridError {
         /// The minimum for the placement ([`Sampling::min_points`]).
         min: usize,
     },
+    /// [`Sampling::exact`] has no grid.
+    #[error("exact sampling has no grid")]
+    Exact,
 }
 
 /// The sample points of an output universe: `samples[i]` of an output set is its degree at
@@ -220,6 +261,9 @@ impl Grid {
         let half = 0.5 * max - 0.5 * min;
         if !(min.is_finite() && max.is_finite() && min < max && half > 0.0) {
             return Err(GridError::InvalidUniverse { min, max });
+        }
+        if sampling.is_exact() {
+            return Err(GridError::Exact);
         }
         let need = Sampling::min_points(sampling.placement);
         if sampling.points < need {
@@ -342,7 +386,7 @@ impl Grid {
     fn denominator(&self) -> f64 {
         let n = self.sampling.points as f64;
         match self.sampling.placement {
-            Placement::Endpoints => n - 1.0,
+            Placement::Endpoints | Placement::Exact => n - 1.0,
             Placement::Midpoints => n,
         }
     }

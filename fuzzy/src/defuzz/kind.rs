@@ -59,6 +59,12 @@ impl Defuzzifier for CustomDefuzzifier {
     fn defuzzify(&self, grid: &Grid, samples: &[f64]) -> Option<f64> {
         self.0.defuzzify(grid, samples)
     }
+    fn supports_exact(&self) -> bool {
+        self.0.supports_exact()
+    }
+    fn defuzzify_exact(&self, set: &super::ExactSet<'_>) -> Option<f64> {
+        self.0.defuzzify_exact(set)
+    }
 }
 
 /// The enum name in serde (and so in `ron`'s messages).
@@ -154,6 +160,20 @@ macro_rules! defuzzifiers {
                     $(DefuzzifierKind::$f(d) => d.defuzzify(grid, samples),)+
                     $(DefuzzifierKind::$u => $u.defuzzify(grid, samples),)+
                     DefuzzifierKind::Custom(d) => d.defuzzify(grid, samples),
+                }
+            }
+            fn supports_exact(&self) -> bool {
+                match self {
+                    $(DefuzzifierKind::$f(d) => d.supports_exact(),)+
+                    $(DefuzzifierKind::$u => $u.supports_exact(),)+
+                    DefuzzifierKind::Custom(d) => d.supports_exact(),
+                }
+            }
+            fn defuzzify_exact(&self, set: &super::ExactSet<'_>) -> Option<f64> {
+                match self {
+                    $(DefuzzifierKind::$f(d) => d.defuzzify_exact(set),)+
+                    $(DefuzzifierKind::$u => $u.defuzzify_exact(set),)+
+                    DefuzzifierKind::Custom(d) => d.defuzzify_exact(set),
                 }
             }
         }

@@ -58,6 +58,12 @@ fn peak<'s>(grid: &Grid, samples: &'s [f64]) -> Option<(&'s [f64], f64)> {
 pub struct MeanOfMaximum;
 
 impl Defuzzifier for MeanOfMaximum {
+    fn supports_exact(&self) -> bool {
+        true
+    }
+    fn defuzzify_exact(&self, set: &super::ExactSet<'_>) -> Option<f64> {
+        set.mean_of_maximum()
+    }
     fn defuzzify(&self, grid: &Grid, samples: &[f64]) -> Option<f64> {
         let (s, top) = peak(grid, samples)?;
         let m = s.len() as i64;
@@ -100,6 +106,12 @@ impl Defuzzifier for MeanOfMaximum {
 pub struct SmallestOfMaximum;
 
 impl Defuzzifier for SmallestOfMaximum {
+    fn supports_exact(&self) -> bool {
+        true
+    }
+    fn defuzzify_exact(&self, set: &super::ExactSet<'_>) -> Option<f64> {
+        set.smallest_of_maximum()
+    }
     fn defuzzify(&self, grid: &Grid, samples: &[f64]) -> Option<f64> {
         let (s, top) = peak(grid, samples)?;
         s.iter().position(|v| *v == top).map(|i| grid.x(i))
@@ -127,6 +139,12 @@ impl Defuzzifier for SmallestOfMaximum {
 pub struct LargestOfMaximum;
 
 impl Defuzzifier for LargestOfMaximum {
+    fn supports_exact(&self) -> bool {
+        true
+    }
+    fn defuzzify_exact(&self, set: &super::ExactSet<'_>) -> Option<f64> {
+        set.largest_of_maximum()
+    }
     fn defuzzify(&self, grid: &Grid, samples: &[f64]) -> Option<f64> {
         let (s, top) = peak(grid, samples)?;
         s.iter().rposition(|v| *v == top).map(|i| grid.x(i))

@@ -45,6 +45,7 @@
 
 mod bisector;
 mod centroid;
+mod exact;
 mod grid;
 mod kind;
 mod maximum;
@@ -57,6 +58,8 @@ use serde::{Deserialize, Serialize};
 
 pub use bisector::{Bisector, BisectorMode};
 pub use centroid::Centroid;
+pub use exact::ExactSet;
+pub(crate) use exact::{ExactBuffers, ExactOutput, Orientation};
 pub use grid::{Grid, GridError, Placement, Sampling};
 pub use kind::{CustomDefuzzifier, DefuzzifierKind, Method};
 pub use maximum::{LargestOfMaximum, MeanOfMaximum, SmallestOfMaximum};
@@ -97,6 +100,20 @@ pub use profile::Profile;
 pub trait Defuzzifier {
     /// The crisp value of the sampled set, or `None` for an empty set.
     fn defuzzify(&self, grid: &Grid, samples: &[f64]) -> Option<f64>;
+
+    /// Whether [`defuzzify_exact`](Self::defuzzify_exact) is implemented; an output with
+    /// [`Sampling::exact`] and a defuzzifier without it is a build error. `false` unless
+    /// overridden: user defuzzifiers work on samples.
+    fn supports_exact(&self) -> bool {
+        false
+    }
+
+    /// The crisp value of an exactly integrated set (outputs with [`Sampling::exact`]), or
+    /// `None` for an empty set. The default returns `None`.
+    fn defuzzify_exact(&self, set: &ExactSet<'_>) -> Option<f64> {
+        let _ = set;
+        None
+    }
 }
 
 impl<D: Defuzzifier + ?Sized> Defuzzifier for &D {
@@ -104,17 +121,35 @@ impl<D: Defuzzifier + ?Sized> Defuzzifier for &D {
     fn defuzzify(&self, grid: &Grid, samples: &[f64]) -> Option<f64> {
         (**self).defuzzify(grid, samples)
     }
+    fn supports_exact(&self) -> bool {
+        (**self).supports_exact()
+    }
+    fn defuzzify_exact(&self, set: &ExactSet<'_>) -> Option<f64> {
+        (**self).defuzzify_exact(set)
+    }
 }
 impl<D: Defuzzifier + ?Sized> Defuzzifier for Box<D> {
     #[inline]
     fn defuzzify(&self, grid: &Grid, samples: &[f64]) -> Option<f64> {
         (**self).defuzzify(grid, samples)
     }
+    fn supports_exact(&self) -> bool {
+        (**self).supports_exact()
+    }
+    fn defuzzify_exact(&self, set: &ExactSet<'_>) -> Option<f64> {
+        (**self).defuzzify_exact(set)
+    }
 }
 impl<D: Defuzzifier + ?Sized> Defuzzifier for Arc<D> {
     #[inline]
     fn defuzzify(&self, grid: &Grid, samples: &[f64]) -> Option<f64> {
         (**self).defuzzify(grid, samples)
+    }
+    fn supports_exact(&self) -> bool {
+        (**self).supports_exact()
+    }
+    fn defuzzify_exact(&self, set: &ExactSet<'_>) -> Option<f64> {
+        (**self).defuzzify_exact(set)
     }
 }
 

@@ -1,7 +1,7 @@
 //! Validation and compilation of an [`EngineSpec`] into an [`Engine`].
 
 use alloc::format;
-use alloc::string::ToString;
+use alloc::string::{String, ToString};
 use alloc::vec::Vec;
 
 use super::SpecError;
@@ -104,13 +104,20 @@ fn compile_outputs(spec: &EngineSpec) -> Result<Outputs, SpecError> {
     check_table_budget(spec)?;
     for v in &spec.outputs {
         check_variable(&v.name, v.range.min, v.range.max, &v.terms)?;
-        let min = Sampling::min_points(v.sampling.placement);
-        let grid = Grid::new(v.range.min, v.range.max, v.sampling)
+        let exact = v.sampling.is_exact();
+        // An exact output keeps a two-point grid for its bounds only.
+        let sampling = if exact {
+            Sampling::new(2, crate::defuzz::Placement::Endpoints)
+        } else {
+            v.sampling
+        };
+        let min = Sampling::min_points(sampling.placement);
+        let grid = Grid::new(v.range.min, v.range.max, sampling)
             .ok()
-            .filter(|_| (min..=MAX_POINTS).contains(&v.sampling.points))
+            .filter(|_| (min..=MAX_POINTS).contains(&sampling.points))
             .ok_or_else(|| SpecError::Sampling {
                 variable: v.name.clone(),
-                points: v.sampling.points,
+                points: sampling.points,
                 min,
                 max: MAX_POINTS,
             })?;
@@ -146,6 +153,11 @@ fn compile_outputs(spec: &EngineSpec) -> Result<Outputs, SpecError> {
             (SNormKind::Maximum, TNormKind::AlgebraicProduct) => Fold::Product,
             _ => Fold::General,
         };
+        let exact = if exact {
+            Some(exact_output(spec, v, fold)?)
+        } else {
+            None
+        };
         outputs.push(CompiledOutput {
             name: v.name.as_str().into(),
             grid,
@@ -160,6 +172,7 @@ fn compile_outputs(spec: &EngineSpec) -> Result<Outputs, SpecError> {
             defuzzifier: v.defuzzifier.clone(),
             fallback: v.fallback,
             fold,
+            exact,
         });
         activations += v.terms.len();
         total_points += blocks * BLOCK;
@@ -172,11 +185,44 @@ fn compile_outputs(spec: &EngineSpec) -> Result<Outputs, SpecError> {
     })
 }
 
+/// The closed-form pieces of an exact output, or the error naming what it cannot do.
+fn exact_output(
+    spec: &EngineSpec,
+    v: &crate::variable::OutputVariable,
+    fold: Fold,
+) -> Result<crate::defuzz::ExactOutput, SpecError> {
+    use crate::defuzz::Defuzzifier;
+    let unsupported = |what: String| SpecError::Exact {
+        variable: v.name.clone(),
+        what,
+    };
+    if fold == Fold::General {
+        return Err(unsupported(format!(
+            "aggregation {:?} with implication {:?} (exact needs Maximum with Minimum or AlgebraicProduct)",
+            v.aggregation, spec.rules.implication
+        )));
+    }
+    if !v.defuzzifier.supports_exact() {
+        return Err(unsupported("a custom defuzzifier without `defuzzify_exact`".to_string()));
+    }
+    let shapes = v.terms.iter().map(|t| t.shape().clone()).collect();
+    Ok(crate::defuzz::ExactOutput::new(
+        v.range.min,
+        v.range.max,
+        shapes,
+        fold == Fold::Product,
+    ))
+}
+
 /// Points × terms over all outputs within `MAX_SAMPLES`, checked before any table is made.
 fn check_table_budget(spec: &EngineSpec) -> Result<(), SpecError> {
     let mut sampled: usize = 0;
     for v in &spec.outputs {
-        let points = v.sampling.points;
+        let points = if v.sampling.is_exact() {
+            2
+        } else {
+            v.sampling.points
+        };
         sampled = points
             .min(MAX_POINTS + 1)
             .checked_mul(v.terms.len())

@@ -47,6 +47,14 @@ pub enum SpecError {
         /// Maximum allowed.
         max: usize,
     },
+    /// An output with exact sampling that exact integration does not cover.
+    #[error("output `{variable}`: exact sampling does not support {what}")]
+    Exact {
+        /// The output variable.
+        variable: String,
+        /// The combination at fault.
+        what: String,
+    },
     /// A name that rule text cannot hold.
     #[error(
         "{kind} name `{name}` must be letters, digits and `_`, not start with a digit, and not be a rule keyword"

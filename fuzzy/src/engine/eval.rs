@@ -27,6 +27,8 @@ pub struct Scratch {
     /// Where each output's aggregated set sits in `samples` (empty when it did not fire).
     spans: Vec<Range<usize>>,
     last: Vec<Option<f64>>,
+    /// Breakpoints and pieces of exact outputs.
+    exact: crate::defuzz::ExactBuffers,
     /// [`Engine::identity`] of the engine the buffers were last used with (0: none).
     owner: usize,
 }
@@ -55,6 +57,9 @@ impl Scratch {
         fit(&mut self.samples, engine.total_points, 0.0);
         fit(&mut self.last, engine.outputs.len(), None);
         fit(&mut self.spans, engine.outputs.len(), 0..0);
+        let need = engine.outputs.iter().filter_map(|o| o.exact.as_ref());
+        let need = need.map(|e| (e.capacity(), e.terms())).fold((0, 0), |a, b| (a.0.max(b.0), a.1.max(b.1)));
+        self.exact.reserve(need.0, need.1);
     }
 
     /// The strength of each rule in the last evaluation (antecedent degree × weight), in
@@ -182,6 +187,32 @@ fn fold_terms_plain(
                 }
             }
         }
+    }
+}
+
+/// The exact defuzzified value: the set as it is, or its mirror image negated, whichever
+/// comes first in a fixed order of the activations, so that mirrored inputs give results
+/// that are negated bit for bit (and a symmetric set gives +0.0).
+fn exact_value(
+    exact: &crate::defuzz::ExactOutput,
+    defuzzifier: &crate::defuzz::DefuzzifierKind,
+    acts: &[f64],
+    buf: &mut crate::defuzz::ExactBuffers,
+) -> Option<f64> {
+    use crate::defuzz::{DefuzzifierKind as K, Orientation};
+    let odd = matches!(defuzzifier, K::Centroid(_) | K::Bisector(_) | K::MeanOfMaximum);
+    let orientation = if odd { exact.orientation(acts) } else { None };
+    match orientation {
+        Some(Orientation::Symmetric) => {
+            let set = exact.aggregate(acts, buf, false);
+            (set.area() > 0.0).then_some(0.0)
+        }
+        Some(Orientation::Mirrored) => defuzzifier
+            .defuzzify_exact(&exact.aggregate(acts, buf, true))
+            .map(|v| -v + 0.0),
+        _ => defuzzifier
+            .defuzzify_exact(&exact.aggregate(acts, buf, false))
+            .map(|v| v + 0.0),
     }
 }
 
@@ -377,7 +408,10 @@ impl Engine {
         } else {
             0..0
         };
-        let value = if fired {
+        let value = if let (true, Some(exact)) = (fired, &output.exact) {
+            scratch.spans[o] = 0..0;
+            exact_value(exact, &output.defuzzifier, acts, &mut scratch.exact)
+        } else if fired {
             let padded = scratch.samples[span].as_chunks_mut::<BLOCK>().0;
             match output.fold {
                 // `min(μ, α)`, not `min(α, μ)`: the same value, and with the fresh load as the

@@ -141,6 +141,8 @@ struct CompiledOutput {
     defuzzifier: DefuzzifierKind,
     fallback: Fallback,
     fold: Fold,
+    /// The output's terms as closed-form pieces, for [`Sampling::exact`](crate::defuzz::Sampling::exact).
+    exact: Option<crate::defuzz::ExactOutput>,
 }
 
 /// How an output aggregates its activated terms.
@@ -256,10 +258,20 @@ impl Engine {
             .is_some_and(|o| o.fold != Fold::General)
     }
 
-    /// The sampling grid of output `index`.
+    /// The sampling grid of output `index` (`None` for an output with
+    /// [`Sampling::exact`](crate::defuzz::Sampling::exact), which has none).
     #[must_use]
     pub fn grid(&self, index: usize) -> Option<&Grid> {
-        self.outputs.get(index).map(|o| &o.grid)
+        self.outputs
+            .get(index)
+            .filter(|o| o.exact.is_none())
+            .map(|o| &o.grid)
+    }
+
+    /// Whether output `index` is integrated exactly (no grid).
+    #[must_use]
+    pub fn is_exact(&self, index: usize) -> bool {
+        self.outputs.get(index).is_some_and(|o| o.exact.is_some())
     }
 
     /// The same engine with rule folding switched off: every output takes the general

@@ -155,7 +155,7 @@ mod discrete;
 mod error;
 mod gaussian;
 mod gaussian_product;
-mod integral;
+pub(crate) mod integral;
 mod pi_shape;
 mod quadrature;
 mod ramp;

@@ -87,6 +87,9 @@ impl Source<'_> {
         sampling: Sampling,
         terms: usize,
     ) -> Result<(), LoadError> {
+        if sampling.is_exact() {
+            return Ok(());
+        }
         let min = Sampling::min_points(sampling.placement);
         let max = MAX_POINTS.min(MAX_SAMPLES / terms.max(1));
         if (min..=max).contains(&sampling.points) {

@@ -30,7 +30,9 @@ impl Source<'_> {
         let at = match &error {
             SpecError::Universe { variable, .. } => self.variable(variable, "range"),
             SpecError::NoTerms { variable } => self.variable(variable, "terms"),
-            SpecError::Sampling { variable, .. } => self.variable(variable, "sampling"),
+            SpecError::Sampling { variable, .. } | SpecError::Exact { variable, .. } => {
+                self.variable(variable, "sampling")
+            }
             SpecError::Fallback { variable, .. } => self.variable(variable, "fallback"),
             SpecError::Empty { kind } => {
                 let f = if *kind == "input" {
