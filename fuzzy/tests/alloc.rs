@@ -5,7 +5,7 @@ mod common;
 
 use common::counting::{Counting, allocations};
 use common::paper;
-use fuzzy::defuzz::DefuzzifierKind;
+use fuzzy::defuzz::{DefuzzifierKind, Sampling};
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
@@ -27,6 +27,20 @@ fn evaluate_into_does_not_allocate_after_the_first_call() {
             .build()
             .unwrap(),
             "centroid",
+        ),
+        (
+            paper::builder(Sampling::exact(), DefuzzifierKind::Bisector(Default::default()))
+                .unwrap()
+                .build()
+                .unwrap(),
+            "bisector, exact",
+        ),
+        (
+            paper::builder(Sampling::exact(), DefuzzifierKind::Centroid(Default::default()))
+                .unwrap()
+                .build()
+                .unwrap(),
+            "centroid, exact",
         ),
     ] {
         let mut scratch = fuzzy::Scratch::default();

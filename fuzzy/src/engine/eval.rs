@@ -29,6 +29,8 @@ pub struct Scratch {
     last: Vec<Option<f64>>,
     /// Breakpoints and pieces of exact outputs.
     exact: crate::defuzz::ExactBuffers,
+    /// Probe inputs and outputs of `Engine::jacobian_into`.
+    pub(super) probe: Vec<f64>,
     /// [`Engine::identity`] of the engine the buffers were last used with (0: none).
     owner: usize,
 }
@@ -60,6 +62,8 @@ impl Scratch {
         let need = engine.outputs.iter().filter_map(|o| o.exact.as_ref());
         let need = need.map(|e| (e.capacity(), e.terms())).fold((0, 0), |a, b| (a.0.max(b.0), a.1.max(b.1)));
         self.exact.reserve(need.0, need.1);
+        let probe = engine.inputs.len() + 2 * engine.outputs.len();
+        self.probe.reserve(probe.saturating_sub(self.probe.len()));
     }
 
     /// The strength of each rule in the last evaluation (antecedent degree × weight), in

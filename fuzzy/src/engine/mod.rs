@@ -15,6 +15,7 @@
 //! are exact; rounding of a product is monotone), so the work per sample is per output term,
 //! not per rule. Other operator sets take the general per-consequent path.
 
+mod batch;
 mod build;
 mod error;
 mod eval;
