@@ -3,6 +3,7 @@
 //!
 //! ```text
 //! cargo bench --bench engine
+//! cargo bench --bench engine -- 'exact|bisector_1001|batch'
 //! ```
 
 #[path = "../fuzzy/tests/common/paper.rs"]
@@ -38,6 +39,13 @@ fn engines() -> Result<Vec<(String, Engine)>, fuzzy::Error> {
         "centroid_1001".into(),
         paper::builder(Sampling::default(), d)?.build()?,
     ));
+    for (name, method) in [
+        ("exact_bisector", Method::Bisector),
+        ("exact_centroid", Method::Centroid),
+    ] {
+        let d = Profile::Default.defuzzifier(method);
+        v.push((name.into(), paper::builder(Sampling::exact(), d)?.build()?));
+    }
     let general = paper::engine()?.without_folding();
     v.push(("bisector_1001_general_path".into(), general));
     Ok(v)
@@ -62,6 +70,40 @@ fn bench(c: &mut Criterion) {
             b.iter(|| {
                 k = (k + 1) % inputs.len();
                 let _ = engine.evaluate_into(black_box(&inputs[k]), &mut scratch, &mut out);
+                black_box(out[0])
+            });
+        });
+    }
+    group.finish();
+    batch(c, &inputs);
+}
+
+/// `engine/paper_pd_batch/<sampling>`: `evaluate_batch` over the 1024 inputs, one scratch
+/// (throughput = 1024 / median).
+fn batch(c: &mut Criterion, inputs: &[[f64; 2]]) {
+    let mut group = c.benchmark_group("engine/paper_pd_batch");
+    group
+        .sample_size(30)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3))
+        .throughput(criterion::Throughput::Elements(inputs.len() as u64));
+    let d = Profile::Default.defuzzifier(Method::Bisector);
+    for (name, sampling) in [
+        ("bisector_1001", Sampling::default()),
+        ("exact_bisector", Sampling::exact()),
+    ] {
+        let Ok(engine) = paper::builder(sampling, d.clone())
+            .map_err(fuzzy::Error::from)
+            .and_then(|b| b.build())
+        else {
+            return;
+        };
+        let mut scratch = engine.scratch();
+        let rows = inputs.as_flattened();
+        let mut out = vec![0.0; inputs.len()];
+        group.bench_function(BenchmarkId::new("evaluate_batch", name), |b| {
+            b.iter(|| {
+                let _ = engine.evaluate_batch(black_box(rows), &mut scratch, &mut out);
                 black_box(out[0])
             });
         });

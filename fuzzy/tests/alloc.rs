@@ -29,17 +29,23 @@ fn evaluate_into_does_not_allocate_after_the_first_call() {
             "centroid",
         ),
         (
-            paper::builder(Sampling::exact(), DefuzzifierKind::Bisector(Default::default()))
-                .unwrap()
-                .build()
-                .unwrap(),
+            paper::builder(
+                Sampling::exact(),
+                DefuzzifierKind::Bisector(Default::default()),
+            )
+            .unwrap()
+            .build()
+            .unwrap(),
             "bisector, exact",
         ),
         (
-            paper::builder(Sampling::exact(), DefuzzifierKind::Centroid(Default::default()))
-                .unwrap()
-                .build()
-                .unwrap(),
+            paper::builder(
+                Sampling::exact(),
+                DefuzzifierKind::Centroid(Default::default()),
+            )
+            .unwrap()
+            .build()
+            .unwrap(),
             "centroid, exact",
         ),
     ] {

@@ -14,7 +14,10 @@ use fuzzy::{Engine, EngineSpec, Error, InputVariable, OutputVariable, SpecError}
 use proptest::prelude::*;
 
 fn paper_exact(d: DefuzzifierKind) -> Engine {
-    paper::builder(Sampling::exact(), d).unwrap().build().unwrap()
+    paper::builder(Sampling::exact(), d)
+        .unwrap()
+        .build()
+        .unwrap()
 }
 
 /// tests/exact/paper_reference.csv: e, de, centroid, bisector of the paper controller from
@@ -64,7 +67,11 @@ fn paper_controller_is_odd_bit_for_bit_and_zero_at_the_origin() {
                 engine.evaluate_into(&[e, de], &mut s, &mut out).unwrap();
                 let a = out[0];
                 engine.evaluate_into(&[-e, -de], &mut s, &mut out).unwrap();
-                assert_eq!(a.to_bits(), (-out[0] + 0.0).to_bits(), "{d:?} at ({e}, {de})");
+                assert_eq!(
+                    a.to_bits(),
+                    (-out[0] + 0.0).to_bits(),
+                    "{d:?} at ({e}, {de})"
+                );
             }
         }
     }
@@ -112,15 +119,51 @@ fn small(shape: Shape, other: Shape, imp: TNormKind, sampling: Sampling, d: Meth
 #[test]
 fn every_shape_and_implication_matches_a_million_points() {
     let shapes: Vec<(Shape, Shape, f64)> = vec![
-        (Triangle::new(-0.5, 0.2, 0.8).unwrap().into(), Triangle::new(0.3, 0.9, 1.5).unwrap().into(), 1e-9),
-        (Trapezoid::new(-0.8, -0.2, 0.3, 0.9).unwrap().into(), Trapezoid::new(0.2, 0.6, 1.0, 1.9).unwrap().into(), 1e-9),
-        (Gaussian::new(0.1, 0.2).unwrap().into(), Gaussian::new(0.9, 0.05).unwrap().into(), 1e-9),
-        (GaussianProduct::new(0.0, 0.1, 0.4, 0.3).unwrap().into(), GaussianProduct::new(1.2, 0.2, 0.9, 0.1).unwrap().into(), 1e-9),
-        (Spike::new(0.2, 1.0).unwrap().into(), Spike::new(1.0, 0.5).unwrap().into(), 1e-9),
-        (Cosine::new(0.0, 1.2).unwrap().into(), Cosine::new(1.0, 0.8).unwrap().into(), 1e-9),
-        (PiShape::new(-0.6, -0.1, 0.2, 0.7).unwrap().into(), PiShape::new(0.4, 0.8, 1.1, 1.6).unwrap().into(), 1e-9),
-        (Bell::new(0.2, 0.3, 2.0).unwrap().into(), Bell::new(1.1, 0.2, 3.0).unwrap().into(), 1e-8),
-        (Sigmoid::new(0.5, -6.0).unwrap().into(), Sigmoid::new(1.0, 9.0).unwrap().into(), 1e-8),
+        (
+            Triangle::new(-0.5, 0.2, 0.8).unwrap().into(),
+            Triangle::new(0.3, 0.9, 1.5).unwrap().into(),
+            1e-9,
+        ),
+        (
+            Trapezoid::new(-0.8, -0.2, 0.3, 0.9).unwrap().into(),
+            Trapezoid::new(0.2, 0.6, 1.0, 1.9).unwrap().into(),
+            1e-9,
+        ),
+        (
+            Gaussian::new(0.1, 0.2).unwrap().into(),
+            Gaussian::new(0.9, 0.05).unwrap().into(),
+            1e-9,
+        ),
+        (
+            GaussianProduct::new(0.0, 0.1, 0.4, 0.3).unwrap().into(),
+            GaussianProduct::new(1.2, 0.2, 0.9, 0.1).unwrap().into(),
+            1e-9,
+        ),
+        (
+            Spike::new(0.2, 1.0).unwrap().into(),
+            Spike::new(1.0, 0.5).unwrap().into(),
+            1e-9,
+        ),
+        (
+            Cosine::new(0.0, 1.2).unwrap().into(),
+            Cosine::new(1.0, 0.8).unwrap().into(),
+            1e-9,
+        ),
+        (
+            PiShape::new(-0.6, -0.1, 0.2, 0.7).unwrap().into(),
+            PiShape::new(0.4, 0.8, 1.1, 1.6).unwrap().into(),
+            1e-9,
+        ),
+        (
+            Bell::new(0.2, 0.3, 2.0).unwrap().into(),
+            Bell::new(1.1, 0.2, 3.0).unwrap().into(),
+            1e-8,
+        ),
+        (
+            Sigmoid::new(0.5, -6.0).unwrap().into(),
+            Sigmoid::new(1.0, 9.0).unwrap().into(),
+            1e-8,
+        ),
     ];
     let fine = Sampling::new(1_000_000, Placement::Endpoints);
     for (a, b, tol) in shapes {
@@ -129,9 +172,15 @@ fn every_shape_and_implication_matches_a_million_points() {
                 let exact = small(a.clone(), b.clone(), imp, Sampling::exact(), d);
                 let grid = small(a.clone(), b.clone(), imp, fine, d);
                 for x in [0.0, 0.2, 0.5, 0.77, 1.0] {
-                    let (e, g) = (exact.evaluate(&[x]).unwrap()[0], grid.evaluate(&[x]).unwrap()[0]);
+                    let (e, g) = (
+                        exact.evaluate(&[x]).unwrap()[0],
+                        grid.evaluate(&[x]).unwrap()[0],
+                    );
                     // The grid's own error at dx = 3e-6 is about dx² · |μ''| ≤ 1e-8.
-                    assert!((e - g).abs() <= tol.max(2e-8), "{a:?}/{b:?} {imp:?} {d:?} at {x}: {e} vs {g}");
+                    assert!(
+                        (e - g).abs() <= tol.max(2e-8),
+                        "{a:?}/{b:?} {imp:?} {d:?} at {x}: {e} vs {g}"
+                    );
                 }
             }
         }
@@ -165,19 +214,43 @@ fn maxima_are_exact() {
 fn degenerate_sets_are_finite() {
     let cases: Vec<(f64, Shape, Shape)> = vec![
         // coincident terms
-        (1.0, Gaussian::new(0.3, 0.2).unwrap().into(), Gaussian::new(0.3, 0.2).unwrap().into()),
+        (
+            1.0,
+            Gaussian::new(0.3, 0.2).unwrap().into(),
+            Gaussian::new(0.3, 0.2).unwrap().into(),
+        ),
         // σ near 0 and a zero-width spike
-        (1.0, Gaussian::new(0.3, 1e-300).unwrap().into(), Spike::new(0.5, 1e-310).unwrap().into()),
+        (
+            1.0,
+            Gaussian::new(0.3, 1e-300).unwrap().into(),
+            Spike::new(0.5, 1e-310).unwrap().into(),
+        ),
         // a universe of 1e300
-        (1e300, Gaussian::new(0.0, 1e299).unwrap().into(), Triangle::new(-1e300, 5e299, 1e300).unwrap().into()),
+        (
+            1e300,
+            Gaussian::new(0.0, 1e299).unwrap().into(),
+            Triangle::new(-1e300, 5e299, 1e300).unwrap().into(),
+        ),
         // a vertical edge
-        (1.0, Triangle::new(0.5, 0.5, 0.6).unwrap().into(), Gaussian::new(-0.5, 0.1).unwrap().into()),
+        (
+            1.0,
+            Triangle::new(0.5, 0.5, 0.6).unwrap().into(),
+            Gaussian::new(-0.5, 0.1).unwrap().into(),
+        ),
     ];
     for (w, a, b) in cases {
         for imp in [TNormKind::Minimum, TNormKind::AlgebraicProduct] {
-            for d in [Method::Centroid, Method::Bisector, Method::MeanOfMaximum, Method::LargestOfMaximum] {
+            for d in [
+                Method::Centroid,
+                Method::Bisector,
+                Method::MeanOfMaximum,
+                Method::LargestOfMaximum,
+            ] {
                 let engine = Engine::builder()
-                    .input(InputVariable::new("x", 0.0, 1.0).term("ANY", fuzzy::term::Constant::new(1.0).unwrap()))
+                    .input(
+                        InputVariable::new("x", 0.0, 1.0)
+                            .term("ANY", fuzzy::term::Constant::new(1.0).unwrap()),
+                    )
                     .output(
                         OutputVariable::new("y", -w, w)
                             .term("A", a.clone())
@@ -193,7 +266,10 @@ fn degenerate_sets_are_finite() {
                     .unwrap();
                 let y = engine.evaluate(&[0.5]);
                 let y = y.map(|v| v[0]);
-                assert!(y.as_ref().is_ok_and(|v| v.is_finite() && v.abs() <= w), "{a:?} {b:?} {d:?}: {y:?}");
+                assert!(
+                    y.as_ref().is_ok_and(|v| v.is_finite() && v.abs() <= w),
+                    "{a:?} {b:?} {d:?}: {y:?}"
+                );
             }
         }
     }
@@ -201,9 +277,12 @@ fn degenerate_sets_are_finite() {
 
 #[test]
 fn unsupported_combinations_are_build_errors_naming_them() {
-    let b = paper::builder(Sampling::exact(), DefuzzifierKind::Centroid(Centroid::default()))
-        .unwrap()
-        .implication(TNormKind::BoundedDifference);
+    let b = paper::builder(
+        Sampling::exact(),
+        DefuzzifierKind::Centroid(Centroid::default()),
+    )
+    .unwrap()
+    .implication(TNormKind::BoundedDifference);
     match b.build() {
         Err(Error::Spec(SpecError::Exact { variable, what })) => {
             assert_eq!(variable, "u");
@@ -217,15 +296,21 @@ fn unsupported_combinations_are_build_errors_naming_them() {
             Some(0.0)
         }
     }
-    let custom = DefuzzifierKind::Custom(fuzzy::defuzz::CustomDefuzzifier(std::sync::Arc::new(Mine)));
+    let custom =
+        DefuzzifierKind::Custom(fuzzy::defuzz::CustomDefuzzifier(std::sync::Arc::new(Mine)));
     let err = paper::builder(Sampling::exact(), custom).unwrap().build();
-    assert!(matches!(err, Err(Error::Spec(SpecError::Exact { .. }))), "{err:?}");
+    assert!(
+        matches!(err, Err(Error::Spec(SpecError::Exact { .. }))),
+        "{err:?}"
+    );
 }
 
 #[test]
 fn exact_sampling_round_trips_through_ron() {
-    let text = include_str!("../examples/paper_pd.ron")
-        .replace("sampling: (points: 1001, placement: Endpoints)", "sampling: (placement: Exact)");
+    let text = include_str!("../examples/paper_pd.ron").replace(
+        "sampling: (points: 1001, placement: Endpoints)",
+        "sampling: (placement: Exact)",
+    );
     let spec = EngineSpec::from_ron_str(&text).unwrap();
     assert!(spec.outputs[0].sampling.is_exact());
     let saved = spec.to_ron_string().unwrap();
@@ -235,7 +320,10 @@ fn exact_sampling_round_trips_through_ron() {
     let engine = Engine::from_spec(back).unwrap();
     assert!(engine.is_exact(0) && engine.grid(0).is_none());
     let reference = paper_exact(DefuzzifierKind::Bisector(Bisector::default()));
-    let (a, b) = (engine.evaluate(&[0.3, -0.6]).unwrap(), reference.evaluate(&[0.3, -0.6]).unwrap());
+    let (a, b) = (
+        engine.evaluate(&[0.3, -0.6]).unwrap(),
+        reference.evaluate(&[0.3, -0.6]).unwrap(),
+    );
     assert_eq!(a, b);
 }
 
@@ -245,17 +333,29 @@ fn batch_is_row_by_row_bit_for_bit() {
         paper_exact(DefuzzifierKind::Bisector(Bisector::default())),
         paper::engine().unwrap(),
     ] {
-        let rows: Vec<f64> = (0..500).map(|i| (f64::from(i) * 0.618_034).fract() * 2.0 - 1.0).collect();
+        let rows: Vec<f64> = (0..500)
+            .map(|i| (f64::from(i) * 0.618_034).fract() * 2.0 - 1.0)
+            .collect();
         let mut batch = vec![0.0; 250];
-        engine.evaluate_batch(&rows, &mut engine.scratch(), &mut batch).unwrap();
+        engine
+            .evaluate_batch(&rows, &mut engine.scratch(), &mut batch)
+            .unwrap();
         let mut s = engine.scratch();
         for (row, &b) in rows.chunks_exact(2).zip(&batch) {
             let mut out = [0.0];
             engine.evaluate_into(row, &mut s, &mut out).unwrap();
             assert_eq!(out[0].to_bits(), b.to_bits());
         }
-        assert!(engine.evaluate_batch(&rows[..3], &mut s, &mut batch[..1]).is_err());
-        assert!(engine.evaluate_batch(&rows, &mut s, &mut batch[..3]).is_err());
+        assert!(
+            engine
+                .evaluate_batch(&rows[..3], &mut s, &mut batch[..1])
+                .is_err()
+        );
+        assert!(
+            engine
+                .evaluate_batch(&rows, &mut s, &mut batch[..3])
+                .is_err()
+        );
     }
 }
 
@@ -271,12 +371,24 @@ fn jacobian_matches_finite_differences() {
             engine.jacobian_into(&[e, de], &mut s, &mut j).unwrap();
             let h = 1e-5;
             let f = |x: f64, y: f64| engine.evaluate(&[x, y]).unwrap()[0];
-            let fd = [(f(e + h, de) - f(e - h, de)) / (2.0 * h), (f(e, de + h) - f(e, de - h)) / (2.0 * h)];
+            let fd = [
+                (f(e + h, de) - f(e - h, de)) / (2.0 * h),
+                (f(e, de + h) - f(e, de - h)) / (2.0 * h),
+            ];
             for k in 0..2 {
-                assert!((j[k] - fd[k]).abs() <= 1e-4 * (1.0 + fd[k].abs()), "({e}, {de}) ∂{k}: {} vs {}", j[k], fd[k]);
+                assert!(
+                    (j[k] - fd[k]).abs() <= 1e-4 * (1.0 + fd[k].abs()),
+                    "({e}, {de}) ∂{k}: {} vs {}",
+                    j[k],
+                    fd[k]
+                );
             }
             assert!(j.iter().all(|v| v.is_finite()));
         }
-        assert!(engine.jacobian_into(&[0.0, 0.0], &mut s, &mut [0.0; 3]).is_err());
+        assert!(
+            engine
+                .jacobian_into(&[0.0, 0.0], &mut s, &mut [0.0; 3])
+                .is_err()
+        );
     }
 }

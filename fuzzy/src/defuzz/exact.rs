@@ -24,6 +24,10 @@ use alloc::vec::Vec;
 use crate::term::integral::{Piece, Roots, Span};
 use crate::term::{MembershipFunction, Shape};
 
+/// Relative slack of the tests that drop breakpoints which cannot change the aggregate
+/// (keeping an extra one costs a piece; dropping a needed one would cost accuracy).
+const SLACK: f64 = 1e-9;
+
 /// An output's terms as pieces in its unit coordinate, built once with the engine.
 #[derive(Debug, Clone)]
 pub(crate) struct ExactOutput {
@@ -53,8 +57,10 @@ impl ExactBuffers {
     /// Makes room for `breaks` breakpoints and `terms` activations (allocates only when
     /// they grow).
     pub(crate) fn reserve(&mut self, breaks: usize, terms: usize) {
-        self.breaks.reserve(breaks.saturating_sub(self.breaks.len()));
-        self.pieces.reserve(breaks.saturating_sub(self.pieces.len()));
+        self.breaks
+            .reserve(breaks.saturating_sub(self.breaks.len()));
+        self.pieces
+            .reserve(breaks.saturating_sub(self.pieces.len()));
         self.acts.reserve(terms.saturating_sub(self.acts.len()));
     }
 }
@@ -143,9 +149,10 @@ impl ExactOutput {
             let found = (0..k).find(|&s| {
                 let (c, d) = self.ranges[s];
                 d - c == b - a
-                    && self.spans[a..b].iter().zip(self.spans[c..d].iter().rev()).all(
-                        |(x, y)| x.lo == -y.hi && x.hi == -y.lo && x.piece.mirror() == y.piece,
-                    )
+                    && self.spans[a..b]
+                        .iter()
+                        .zip(self.spans[c..d].iter().rev())
+                        .all(|(x, y)| x.lo == -y.hi && x.hi == -y.lo && x.piece.mirror() == y.piece)
                     && (0..=256).all(|i| {
                         let x = -max + (2.0 * max) * (i as f64 / 256.0);
                         self.shapes[t].membership(x) == self.shapes[s].membership(-x)
@@ -204,23 +211,49 @@ impl ExactOutput {
                 push(s.lo);
                 push(s.hi);
                 if !self.product {
-                    for (_, &y) in acts.iter().enumerate().filter(|&(_, &y)| y > 0.0 && y <= acts[t]) {
+                    for (q, &y) in acts.iter().enumerate().take(k) {
+                        if !(y > 0.0 && y <= acts[t]) {
+                            continue;
+                        }
                         roots.clear();
                         s.piece.level_roots(s.lo, s.hi, y, &ft, &mut roots);
-                        roots.as_slice().iter().for_each(|&x| push(x));
+                        // μ_t = α_q only matters where q is clipped (there g_q = α_q); the
+                        // slack keeps every crossing that rounding could put either side.
+                        let fq = |u: f64| self.shapes[q].membership(self.mid + self.half * u);
+                        for &x in roots.as_slice() {
+                            if q == t || fq(x) >= y * (1.0 - SLACK) {
+                                push(x);
+                            }
+                        }
                     }
                 }
             }
             for q in (t + 1..k).filter(|&q| acts[q] > 0.0) {
                 let fq = |u: f64| self.shapes[q].membership(self.mid + self.half * u);
-                let (st, sq) = if self.product { (acts[t], acts[q]) } else { (1.0, 1.0) };
+                let (st, sq) = if self.product {
+                    (acts[t], acts[q])
+                } else {
+                    (1.0, 1.0)
+                };
                 for s in self.term_spans(t) {
                     for r in self.term_spans(q) {
                         let (a, b) = (s.lo.max(r.lo), s.hi.min(r.hi));
                         if a < b {
                             roots.clear();
-                            Piece::cross_roots((&s.piece, st, &ft), (&r.piece, sq, &fq), a, b, &mut roots);
-                            roots.as_slice().iter().for_each(|&x| push(x));
+                            Piece::cross_roots(
+                                (&s.piece, st, &ft),
+                                (&r.piece, sq, &fq),
+                                a,
+                                b,
+                                &mut roots,
+                            );
+                            // With Minimum, μ_t = μ_q only matters below both clip levels.
+                            let top = acts[t].min(acts[q]) * (1.0 + SLACK);
+                            for &x in roots.as_slice() {
+                                if self.product || s.piece.value(x, &ft) <= top {
+                                    push(x);
+                                }
+                            }
                         }
                     }
                 }
@@ -240,7 +273,10 @@ impl ExactOutput {
             area += rec.area;
             moment += rec.moment;
             let merge = pieces.last().is_some_and(|last| {
-                last.b == a && last.span == rec.span && last.term == rec.term && last.scale == rec.scale
+                last.b == a
+                    && last.span == rec.span
+                    && last.term == rec.term
+                    && last.scale == rec.scale
             });
             if merge {
                 if let Some(last) = pieces.last_mut() {

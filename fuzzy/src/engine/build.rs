@@ -203,7 +203,9 @@ fn exact_output(
         )));
     }
     if !v.defuzzifier.supports_exact() {
-        return Err(unsupported("a custom defuzzifier without `defuzzify_exact`".to_string()));
+        return Err(unsupported(
+            "a custom defuzzifier without `defuzzify_exact`".to_string(),
+        ));
     }
     let shapes = v.terms.iter().map(|t| t.shape().clone()).collect();
     Ok(crate::defuzz::ExactOutput::new(

@@ -60,7 +60,9 @@ impl Scratch {
         fit(&mut self.last, engine.outputs.len(), None);
         fit(&mut self.spans, engine.outputs.len(), 0..0);
         let need = engine.outputs.iter().filter_map(|o| o.exact.as_ref());
-        let need = need.map(|e| (e.capacity(), e.terms())).fold((0, 0), |a, b| (a.0.max(b.0), a.1.max(b.1)));
+        let need = need
+            .map(|e| (e.capacity(), e.terms()))
+            .fold((0, 0), |a, b| (a.0.max(b.0), a.1.max(b.1)));
         self.exact.reserve(need.0, need.1);
         let probe = engine.inputs.len() + 2 * engine.outputs.len();
         self.probe.reserve(probe.saturating_sub(self.probe.len()));
@@ -204,7 +206,10 @@ fn exact_value(
     buf: &mut crate::defuzz::ExactBuffers,
 ) -> Option<f64> {
     use crate::defuzz::{DefuzzifierKind as K, Orientation};
-    let odd = matches!(defuzzifier, K::Centroid(_) | K::Bisector(_) | K::MeanOfMaximum);
+    let odd = matches!(
+        defuzzifier,
+        K::Centroid(_) | K::Bisector(_) | K::MeanOfMaximum
+    );
     let orientation = if odd { exact.orientation(acts) } else { None };
     match orientation {
         Some(Orientation::Symmetric) => {

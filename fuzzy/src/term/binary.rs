@@ -101,7 +101,11 @@ impl Binary {
 impl Pieces for Binary {
     fn pieces(&self, sink: &mut dyn FnMut(Span)) {
         let (h, s) = (self.height, self.start);
-        let (left, right) = if self.direction > s { (0.0, h) } else { (h, 0.0) };
+        let (left, right) = if self.direction > s {
+            (0.0, h)
+        } else {
+            (h, 0.0)
+        };
         emit(sink, f64::NEG_INFINITY, s, constant(left));
         emit(sink, s, f64::INFINITY, constant(right));
     }

@@ -58,7 +58,12 @@ impl Constant {
 
 impl Pieces for Constant {
     fn pieces(&self, sink: &mut dyn FnMut(Span)) {
-        emit(sink, f64::NEG_INFINITY, f64::INFINITY, constant(self.height * self.value));
+        emit(
+            sink,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            constant(self.height * self.value),
+        );
     }
 }
 

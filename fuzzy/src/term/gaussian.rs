@@ -86,7 +86,11 @@ impl Gaussian {
 
 impl Pieces for Gaussian {
     fn pieces(&self, sink: &mut dyn FnMut(Span)) {
-        let piece = Piece::Gauss { h: self.height, m: self.mean, s: self.sd };
+        let piece = Piece::Gauss {
+            h: self.height,
+            m: self.mean,
+            s: self.sd,
+        };
         emit(sink, f64::NEG_INFINITY, f64::INFINITY, piece);
     }
 }

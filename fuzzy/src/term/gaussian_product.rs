@@ -160,7 +160,13 @@ fn side(
 
 impl Pieces for GaussianProduct {
     fn pieces(&self, sink: &mut dyn FnMut(Span)) {
-        let Self { mean_a: c1, sd_a: s1, mean_b: c2, sd_b: s2, height: h } = *self;
+        let Self {
+            mean_a: c1,
+            sd_a: s1,
+            mean_b: c2,
+            sd_b: s2,
+            height: h,
+        } = *self;
         let left = Piece::Gauss { h, m: c1, s: s1 };
         let right = Piece::Gauss { h, m: c2, s: s2 };
         if c1 <= c2 {

@@ -15,7 +15,10 @@ fn exact(shape: &Shape, lo: f64, hi: f64) -> (f64, f64) {
     let f = |u: f64| shape.membership(mid + half * u);
     let mut spans = Vec::new();
     shape.pieces(&mut |s| spans.push(s));
-    assert!(spans.windows(2).all(|w| w[0].hi == w[1].lo), "{shape:?}: {spans:?}");
+    assert!(
+        spans.windows(2).all(|w| w[0].hi == w[1].lo),
+        "{shape:?}: {spans:?}"
+    );
     let (mut i0, mut i1) = (0.0, 0.0);
     for s in spans {
         let (a, b) = (s.lo.max(lo), s.hi.min(hi));
@@ -36,7 +39,10 @@ fn exact(shape: &Shape, lo: f64, hi: f64) -> (f64, f64) {
             p.level_roots(ua, ub, 0.37 * shape.height(), &f, &mut roots);
             for &r in roots.as_slice() {
                 let v = f(r);
-                assert!((v - 0.37 * shape.height()).abs() < 1e-9, "{shape:?} at {r}: {v}");
+                assert!(
+                    (v - 0.37 * shape.height()).abs() < 1e-9,
+                    "{shape:?} at {r}: {v}"
+                );
             }
         }
     }

@@ -4,8 +4,8 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::error::{finite, le, lt, span};
-use super::s_shape::{s_curve, s_pieces, z_curve};
 use super::integral::{Pieces, Span, constant, emit};
+use super::s_shape::{s_curve, s_pieces, z_curve};
 use super::shape::{Compat, Foreign};
 
 /// A π-shaped spline: an S-edge up from `bottom_left` to `top_left`, 1 up to `top_right`,
@@ -123,7 +123,12 @@ impl PiShape {
 impl Pieces for PiShape {
     fn pieces(&self, sink: &mut dyn FnMut(Span)) {
         let h = self.height;
-        let (bl, tl, tr, br) = (self.bottom_left, self.top_left, self.top_right, self.bottom_right);
+        let (bl, tl, tr, br) = (
+            self.bottom_left,
+            self.top_left,
+            self.top_right,
+            self.bottom_right,
+        );
         emit(sink, f64::NEG_INFINITY, bl, constant(0.0));
         s_pieces(sink, bl, tl, h, true);
         emit(sink, tl, tr, constant(h));

@@ -58,7 +58,11 @@ pub(crate) fn bracket_roots(g: &dyn Fn(f64) -> f64, a: f64, b: f64, out: &mut Ro
     let mut xl = a;
     let mut gl = g(a);
     for i in 1..=BRACKETS {
-        let xr = if i == BRACKETS { b } else { a + step * i as f64 };
+        let xr = if i == BRACKETS {
+            b
+        } else {
+            a + step * i as f64
+        };
         let gr = g(xr);
         if gl == 0.0 {
             out.push_in(xl, a, b);

@@ -114,7 +114,11 @@ impl Ramp {
 
 impl Pieces for Ramp {
     fn pieces(&self, sink: &mut dyn FnMut(Span)) {
-        let Self { start, end, height: h } = *self;
+        let Self {
+            start,
+            end,
+            height: h,
+        } = *self;
         let (lo, hi) = (start.min(end), start.max(end));
         let (left, right) = if start < end { (0.0, h) } else { (h, 0.0) };
         emit(sink, f64::NEG_INFINITY, lo, constant(left));

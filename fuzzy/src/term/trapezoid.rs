@@ -119,7 +119,13 @@ impl Trapezoid {
 
 impl Pieces for Trapezoid {
     fn pieces(&self, sink: &mut dyn FnMut(Span)) {
-        let Self { a, b, c, d, height: h } = *self;
+        let Self {
+            a,
+            b,
+            c,
+            d,
+            height: h,
+        } = *self;
         emit(sink, f64::NEG_INFINITY, a, constant(0.0));
         emit(sink, a, b, line(a, 0.0, h / (b - a)));
         emit(sink, b, c, constant(h));
