@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 use super::ShapeError;
 use super::error::{finite, span};
 use super::integral::{Piece, Pieces, Span, emit};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// A concave edge: a hyperbola that reaches ½ at `inflection` and 1 at `end`.
 ///

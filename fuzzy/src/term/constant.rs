@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 use super::ShapeError;
 use super::error::unit;
 use super::integral::{Pieces, Span, constant, emit};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// The same degree everywhere.
 ///

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ShapeError;
 use super::integral::{Pieces, Span, constant, emit, line};
-use super::shape::{Compat, Foreign, Positional};
+use super::registry::{Compat, Foreign, Positional};
 
 /// A piecewise-linear shape through (x, y) points, constant beyond the first and last.
 ///

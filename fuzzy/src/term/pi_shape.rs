@@ -5,8 +5,8 @@ use serde::{Deserialize, Serialize};
 use super::ShapeError;
 use super::error::{finite, le, lt, span};
 use super::integral::{Pieces, Span, constant, emit};
+use super::registry::{Compat, Foreign};
 use super::s_shape::{s_curve, s_pieces, z_curve};
-use super::shape::{Compat, Foreign};
 
 /// A π-shaped spline: an S-edge up from `bottom_left` to `top_left`, 1 up to `top_right`,
 /// and a Z-edge down to `bottom_right`.

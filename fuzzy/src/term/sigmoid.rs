@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 use super::ShapeError;
 use super::error::{finite, non_zero};
 use super::integral::{Piece, Pieces, Span, emit};
-use super::shape::{Compat, Foreign};
+use super::registry::{Compat, Foreign};
 
 /// The logistic function 1 / (1 + exp(−z)); 0 at z = −∞, 1 at z = +∞, never NaN for
 /// non-NaN z.
