@@ -144,8 +144,7 @@ impl ExactOutput {
         }
         let k = self.shapes.len();
         let mut mirror = Vec::with_capacity(k);
-        for t in 0..k {
-            let (a, b) = self.ranges[t];
+        for (t, &(a, b)) in self.ranges.iter().enumerate() {
             let found = (0..k).find(|&s| {
                 let (c, d) = self.ranges[s];
                 d - c == b - a
@@ -264,7 +263,7 @@ impl ExactOutput {
         let (mut area, mut moment) = (0.0, 0.0);
         for w in breaks.windows(2) {
             let (a, b) = (w[0], w[1]);
-            if !(a < b) {
+            if a.is_nan() || b.is_nan() || a >= b {
                 continue;
             }
             let Some(rec) = self.winner(acts, a, b) else {
@@ -441,7 +440,7 @@ impl ExactSet<'_> {
     /// on the closed-form partial area; `None` for an empty set.
     #[must_use]
     pub fn bisector(&self) -> Option<f64> {
-        if !(self.area > 0.0) {
+        if self.area.is_nan() || self.area <= 0.0 {
             return None;
         }
         let target = 0.5 * self.area;
@@ -460,7 +459,7 @@ impl ExactSet<'_> {
     /// The u in `[r.a, r.b]` where the area of `r` from `r.a` is `want`.
     fn solve(&self, r: &Rec, want: f64) -> f64 {
         let o = self.output;
-        if !(r.area > 0.0) {
+        if r.area.is_nan() || r.area <= 0.0 {
             return r.a;
         }
         let want = want.clamp(0.0, r.area);
@@ -508,7 +507,7 @@ impl ExactSet<'_> {
                 top = v;
             }
         }
-        if !(top > 0.0) {
+        if top.is_nan() || top <= 0.0 {
             return None;
         }
         let (mut first, mut last) = (f64::INFINITY, f64::NEG_INFINITY);

@@ -155,9 +155,9 @@ impl Engine {
         probe.extend_from_slice(inputs);
         probe.resize(n_in + 2 * n_out, 0.0);
         let result = (|| {
-            for i in 0..n_in {
-                let range = self.inputs[i].range;
-                let x = range.clamp(inputs[i]);
+            for (i, (input, &given)) in self.inputs.iter().zip(inputs).enumerate() {
+                let range = input.range;
+                let x = range.clamp(given);
                 let h = 1e-6 * (range.max - range.min);
                 let (lo, hi) = ((x - h).max(range.min), (x + h).min(range.max));
                 let (point, rest) = probe.split_at_mut(n_in);
@@ -166,13 +166,12 @@ impl Engine {
                 self.evaluate_into(point, scratch, up)?;
                 point[i] = lo;
                 self.evaluate_into(point, scratch, down)?;
-                point[i] = inputs[i];
-                for o in 0..n_out {
-                    jacobian[o * n_in + i] = if hi > lo {
-                        (up[o] - down[o]) / (hi - lo)
-                    } else {
-                        0.0
-                    };
+                point[i] = given;
+                for (row, (u, d)) in jacobian
+                    .chunks_exact_mut(n_in)
+                    .zip(up.iter().zip(down.iter()))
+                {
+                    row[i] = if hi > lo { (u - d) / (hi - lo) } else { 0.0 };
                 }
             }
             let (point, rest) = probe.split_at_mut(n_in);

@@ -82,8 +82,8 @@ impl Scratch {
     }
 
     /// The aggregated fuzzy set of output `index` in the last evaluation, sampled on the
-    /// output's grid ([`Engine::grid`]); empty before the first evaluation or when no rule
-    /// fired for it.
+    /// output's grid ([`Engine::grid`]); empty before the first evaluation, when no rule
+    /// fired for it, or for an output with exact sampling (which has no samples).
     #[must_use]
     pub fn aggregate(&self, index: usize) -> &[f64] {
         self.spans

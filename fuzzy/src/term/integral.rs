@@ -171,7 +171,7 @@ impl Piece {
     /// (∫μ, ∫x·μ) over `[a, b]`, a ≤ b finite.
     pub(crate) fn moments(&self, a: f64, b: f64, f: &dyn Fn(f64) -> f64) -> (f64, f64) {
         let w = b - a;
-        if !(w > 0.0) {
+        if w.is_nan() || w <= 0.0 {
             return (0.0, 0.0);
         }
         let (i0, i1) = match *self {
@@ -182,7 +182,7 @@ impl Piece {
                 (i0, a * i0 + t1)
             }
             Piece::Gauss { h, m, s } => {
-                if !(s > 0.0) || !s.is_finite() {
+                if s.is_nan() || s <= 0.0 || !s.is_finite() {
                     return (0.0, 0.0);
                 }
                 let r = s * core::f64::consts::SQRT_2;
@@ -205,7 +205,7 @@ impl Piece {
                 (i0, i1)
             }
             Piece::Cos { h, c, w: width } => {
-                if !(width > 0.0) || !width.is_finite() {
+                if width.is_nan() || width <= 0.0 || !width.is_finite() {
                     return (0.0, 0.0);
                 }
                 let om = core::f64::consts::TAU / width;
@@ -262,7 +262,6 @@ impl Piece {
     }
 
     /// Pushes the x in `(a, b)` where sp·p(x) = sq·q(x), for scales sp, sq > 0.
-    #[allow(clippy::too_many_arguments)] // two pieces with their scales and evaluators
     pub(crate) fn cross_roots(
         (p, sp, fp): (&Piece, f64, &dyn Fn(f64) -> f64),
         (q, sq, fq): (&Piece, f64, &dyn Fn(f64) -> f64),
@@ -333,7 +332,7 @@ fn log_quadratic(p: &Piece, s: f64, a: f64) -> (f64, f64, f64) {
 /// Pushes the roots x = a + t in `(a, b)` of A t² + B t + C = 0 (stable formula).
 fn quadratic(qa: f64, qb: f64, qc: f64, a: f64, b: f64, out: &mut Roots) {
     let scale = qa.abs().max(qb.abs()).max(qc.abs());
-    if !(scale > 0.0) || !scale.is_finite() {
+    if scale.is_nan() || scale <= 0.0 || !scale.is_finite() {
         return;
     }
     let (qa, qb, qc) = (qa / scale, qb / scale, qc / scale);

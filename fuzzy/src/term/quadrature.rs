@@ -3,19 +3,10 @@
 
 /// Roots found on one piece: a fixed buffer (extra roots beyond its size are dropped, which
 /// only splits the aggregate into fewer pieces than it could).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct Roots {
     buf: [f64; Roots::CAP],
     len: usize,
-}
-
-impl Default for Roots {
-    fn default() -> Self {
-        Roots {
-            buf: [0.0; Roots::CAP],
-            len: 0,
-        }
-    }
 }
 
 impl Roots {
@@ -51,7 +42,7 @@ const BRACKETS: usize = 24;
 /// one sign over less than 1/24 of the piece, so the aggregate is then off by the area of
 /// that sliver only.
 pub(crate) fn bracket_roots(g: &dyn Fn(f64) -> f64, a: f64, b: f64, out: &mut Roots) {
-    if !(b > a) {
+    if a.is_nan() || b.is_nan() || b <= a {
         return;
     }
     let step = (b - a) / BRACKETS as f64;
@@ -130,13 +121,13 @@ fn kronrod(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64, f64) {
     let mut k0 = WGK[7] * fc;
     let mut k1 = WGK[7] * fc * c;
     let mut g0 = WG[3] * fc;
-    for j in 0..7 {
-        let (xl, xr) = (c - h * XGK[j], c + h * XGK[j]);
+    for (j, (&x, &w)) in XGK.iter().zip(&WGK).take(7).enumerate() {
+        let (xl, xr) = (c - h * x, c + h * x);
         let (fl, fr) = (f(xl), f(xr));
-        k0 += WGK[j] * (fl + fr);
-        k1 += WGK[j] * (fl * xl + fr * xr);
+        k0 += w * (fl + fr);
+        k1 += w * (fl * xl + fr * xr);
         if j % 2 == 1 {
-            g0 += WG[j / 2] * (fl + fr);
+            g0 += WG.get(j / 2).copied().unwrap_or(0.0) * (fl + fr);
         }
     }
     (k0 * h, k1 * h, ((k0 - g0) * h).abs())
@@ -148,7 +139,7 @@ pub(crate) const REL_TOL: f64 = 1e-12;
 /// (∫f, ∫x·f) over `[a, b]` by adaptive G7-K15 bisection until each part's error estimate
 /// is below its share of `REL_TOL` times the whole (depth at most 40, a fixed stack).
 pub(crate) fn gauss_kronrod(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
-    if !(b > a) {
+    if a.is_nan() || b.is_nan() || b <= a {
         return (0.0, 0.0);
     }
     let (whole0, _, _) = kronrod(f, a, b);
