@@ -56,7 +56,7 @@ impl Engine {
     /// The number of rows, or the arity error of a batch.
     fn check_batch(&self, rows: &[f64], outputs: &[f64]) -> Result<usize, EvalError> {
         let (n_in, n_out) = (self.inputs.len(), self.outputs.len());
-        if n_in == 0 || rows.len() % n_in != 0 {
+        if n_in == 0 || !rows.len().is_multiple_of(n_in) {
             return Err(EvalError::Arity {
                 kind: "input",
                 expected: n_in,
