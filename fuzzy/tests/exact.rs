@@ -2,6 +2,8 @@
 //! reference, each shape × implication against 10⁶-point sampling, the laws (odd symmetry,
 //! continuity), degenerate sets, and the file form.
 
+#![allow(clippy::unwrap_used, clippy::panic)]
+
 mod common;
 
 use common::paper;
