@@ -103,7 +103,9 @@ pub use coverage::{Coverage, Gap};
 pub use engine::{Engine, EngineBuilder, EngineSpec, EvalError, Scratch, SpecError};
 pub use error::Error;
 #[cfg(feature = "std")]
-pub use io::{LoadError, Location, Within};
+pub use io::{
+    FileFormat, FllOptions, FuzzyliteVersion, LoadError, Location, UnlockedInputs, Within,
+};
 pub use rule::RuleError;
 pub use suggest::{Names, Suggestion};
 pub use term::ShapeError;

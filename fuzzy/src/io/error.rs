@@ -226,6 +226,45 @@ pub enum LoadError {
         /// The output variable.
         variable: String,
     },
+    /// Something a `.fis` or `.fll` file says that the crate cannot represent yet
+    /// (Takagi–Sugeno outputs, several rule blocks, activation methods, unclamped inputs,
+    /// output locking, …); `item` names the variable, term, rule or block.
+    #[error("{at}: {item}: {feature} is not supported")]
+    Unsupported {
+        /// Where the file says it.
+        at: Location,
+        /// What says it: ``output `tip` ``, ``rule 3``, ``rule block `b` ``, ….
+        item: String,
+        /// The feature.
+        feature: String,
+    },
+    /// An index in a MATLAB rule line outside its variable's membership functions.
+    #[error(
+        "{at}: rule {rule}: index {index} for `{variable}` is out of range (it has {count} membership functions)"
+    )]
+    Index {
+        /// The index in the rule line.
+        at: Location,
+        /// The rule (1-based, as MATLAB counts).
+        rule: usize,
+        /// The variable of that column.
+        variable: String,
+        /// The index as written.
+        index: i64,
+        /// How many membership functions the variable has.
+        count: usize,
+    },
+    /// An engine that the target format cannot hold (a hedge in a `.fis` rule, a norm
+    /// MATLAB lacks, a shape with no name there, …); `item` names the rule, variable or term.
+    #[error("cannot write {format}: {item}: {reason}")]
+    CannotHold {
+        /// `.fis` or `.fll`.
+        format: &'static str,
+        /// The engine, variable, term or rule at fault.
+        item: String,
+        /// What the format lacks.
+        reason: String,
+    },
     /// The RON writer failed.
     #[error("cannot write RON: {message}")]
     Serialize {
@@ -257,11 +296,14 @@ impl LoadError {
             | LoadError::UnknownVariant { at, .. }
             | LoadError::DuplicateName { at, .. }
             | LoadError::Rule { at, .. }
-            | LoadError::Spec { at, .. } => Some(at),
+            | LoadError::Spec { at, .. }
+            | LoadError::Unsupported { at, .. }
+            | LoadError::Index { at, .. } => Some(at),
             LoadError::Read { .. }
             | LoadError::Write { .. }
             | LoadError::UnknownFormat { .. }
             | LoadError::NotSerializable { .. }
+            | LoadError::CannotHold { .. }
             | LoadError::Serialize { .. } => None,
         }
     }

@@ -38,13 +38,19 @@
 //!
 
 mod error;
+mod fis;
+mod fll;
+mod format;
 mod ron;
+mod text;
 
 use std::path::Path;
 use std::string::{String, ToString};
 use std::vec::Vec;
 
 pub use error::{LoadError, Location, Within};
+pub use fll::{FllOptions, FuzzyliteVersion, UnlockedInputs};
+pub use format::FileFormat;
 
 use crate::suggest::Names;
 use crate::{Engine, EngineSpec, SpecError};
@@ -68,7 +74,7 @@ pub(crate) struct Format {
 }
 
 /// The extension table: every format, once. A new format is one line here.
-pub(crate) const FORMATS: &[Format] = &[ron::RON];
+pub(crate) const FORMATS: &[Format] = &[ron::RON, fis::FIS, fll::FLL];
 
 /// The format of `path`, by its extension (case-insensitive).
 fn format_of(path: &Path) -> Result<&'static Format, LoadError> {
@@ -99,28 +105,33 @@ fn load_str(format: &Format, src: &str, path: Option<&Path>) -> Result<Engine, L
 
 fn load_path(path: &Path) -> Result<Engine, LoadError> {
     let format = format_of(path)?;
+    let src = read_text(path)?;
+    load_str(format, &src, Some(path))
+}
+
+/// The file's text, or where it stops being UTF-8.
+pub(crate) fn read_text(path: &Path) -> Result<String, LoadError> {
     let bytes = std::fs::read(path).map_err(|source| LoadError::Read {
         path: path.to_path_buf(),
         source,
     })?;
-    match core::str::from_utf8(&bytes) {
-        Ok(src) => load_str(format, src, Some(path)),
-        Err(e) => {
-            let valid = bytes
-                .get(..e.valid_up_to())
-                .and_then(|b| core::str::from_utf8(b).ok())
-                .unwrap_or("");
-            let line = 1 + valid.matches('\n').count();
-            let column = 1 + valid.rsplit('\n').next().map_or(0, |l| l.chars().count());
-            Err(LoadError::Encoding {
-                at: Location {
-                    path: Some(path.to_path_buf()),
-                    line,
-                    column,
-                },
-            })
+    String::from_utf8(bytes).map_err(|e| {
+        let bytes = e.as_bytes();
+        let valid_up_to = e.utf8_error().valid_up_to();
+        let valid = bytes
+            .get(..valid_up_to)
+            .and_then(|b| core::str::from_utf8(b).ok())
+            .unwrap_or("");
+        let line = 1 + valid.matches('\n').count();
+        let column = 1 + valid.rsplit('\n').next().map_or(0, |l| l.chars().count());
+        LoadError::Encoding {
+            at: Location {
+                path: Some(path.to_path_buf()),
+                line,
+                column,
+            },
         }
-    }
+    })
 }
 
 fn write_path(spec: &EngineSpec, path: &Path) -> Result<(), LoadError> {
@@ -347,8 +358,8 @@ mod tests {
                 unreachable!("{p}: {e:?}")
             };
             assert_eq!(extension, ext);
-            assert_eq!(known.0, ["ron"]);
-            assert!(e.to_string().contains("known: `ron`"), "{e}");
+            assert_eq!(known.0, ["ron", "fis", "fll"]);
+            assert!(e.to_string().contains("known: `ron`, `fis`"), "{e}");
             let saved = EngineSpec::default().save(std::env::temp_dir().join(p));
             assert!(matches!(saved, Err(LoadError::UnknownFormat { .. })));
         }

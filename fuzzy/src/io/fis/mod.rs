@@ -1,0 +1,77 @@
+//! MATLAB Fuzzy Logic Toolbox `.fis` files: the reader (text → [`EngineSpec`] under the
+//! [`Matlab`](crate::defuzz::Profile::Matlab) profile) and the writer.
+//!
+//! The name tables of MATLAB's methods are here, once; membership functions are looked up
+//! in the shape registry ([`ShapeInfo::find_matlab`](crate::term::ShapeInfo::find_matlab)).
+//! `docs/FORMATS.md` has the mapping tables and what a `.fis` cannot hold.
+
+mod read;
+mod write;
+
+use std::path::Path;
+
+use super::{Format, LoadError};
+use crate::defuzz::Method;
+use crate::norm::{SNormKind, TNormKind};
+use crate::{EngineSpec, SpecError};
+
+/// The `.fis` format, registered in [`FORMATS`](super::FORMATS).
+pub(super) const FIS: Format = Format {
+    extensions: &["fis"],
+    read: read_spec,
+    locate,
+    write: write::write,
+};
+
+fn read_spec(src: &str, path: Option<&Path>) -> Result<EngineSpec, LoadError> {
+    read::read(src, path).map(|(spec, _)| spec)
+}
+
+fn locate(src: &str, path: Option<&Path>, error: SpecError) -> LoadError {
+    match read::read(src, path) {
+        Ok((_, index)) => index.locate(path, error),
+        Err(e) => e,
+    }
+}
+
+/// `AndMethod` (and `ImpMethod`) names: MATLAB's built-in T-norms.
+pub(crate) const AND_METHODS: &[(&str, TNormKind)] = &[
+    ("min", TNormKind::Minimum),
+    ("prod", TNormKind::AlgebraicProduct),
+];
+
+/// `OrMethod` names: MATLAB's built-in S-norms for `or`.
+pub(crate) const OR_METHODS: &[(&str, SNormKind)] = &[
+    ("max", SNormKind::Maximum),
+    ("probor", SNormKind::AlgebraicSum),
+];
+
+/// `AggMethod` names: `sum` is the plain (unbounded) sum.
+pub(crate) const AGG_METHODS: &[(&str, SNormKind)] = &[
+    ("max", SNormKind::Maximum),
+    ("probor", SNormKind::AlgebraicSum),
+    ("sum", SNormKind::UnboundedSum),
+];
+
+/// `DefuzzMethod` names of Mamdani systems.
+pub(crate) const DEFUZZ_METHODS: &[(&str, Method)] = &[
+    ("centroid", Method::Centroid),
+    ("bisector", Method::Bisector),
+    ("mom", Method::MeanOfMaximum),
+    ("som", Method::SmallestOfMaximum),
+    ("lom", Method::LargestOfMaximum),
+];
+
+/// MATLAB names the crate reads but cannot represent yet (Takagi–Sugeno, issue 10).
+pub(crate) const SUGENO_ONLY: &[&str] = &["constant", "linear", "wtaver", "wtsum", "sugeno"];
+
+fn name_of<T: PartialEq + Copy>(table: &[(&'static str, T)], value: T) -> Option<&'static str> {
+    table.iter().find(|(_, v)| *v == value).map(|(n, _)| *n)
+}
+
+fn find<T: Copy>(table: &[(&'static str, T)], name: &str) -> Option<T> {
+    table.iter().find(|(n, _)| *n == name).map(|(_, v)| *v)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,167 @@
+//! fuzzylite `.fll` files (FuzzyLite Language): the reader (text → [`EngineSpec`] under
+//! the [`Fuzzylite`](crate::defuzz::Profile::Fuzzylite) profile) and the writer.
+//!
+//! Terms are looked up in the shape registry
+//! ([`ShapeInfo::find_fuzzylite`](crate::term::ShapeInfo::find_fuzzylite)); norms and
+//! defuzzifiers by the crate's names, which are fuzzylite's class names. `docs/FORMATS.md`
+//! has the mapping tables and what a `.fll` cannot hold.
+
+mod read;
+mod write;
+
+use std::path::Path;
+
+use super::{Format, LoadError};
+use crate::{Engine, EngineSpec, SpecError};
+
+/// The `.fll` format, registered in [`FORMATS`](super::FORMATS).
+pub(super) const FLL: Format = Format {
+    extensions: &["fll"],
+    read: read_spec,
+    locate,
+    write: write::write,
+};
+
+fn read_spec(src: &str, path: Option<&Path>) -> Result<EngineSpec, LoadError> {
+    read::read(src, path, FllOptions::default()).map(|(spec, _)| spec)
+}
+
+fn locate(src: &str, path: Option<&Path>, error: SpecError) -> LoadError {
+    match read::read(src, path, FllOptions::default()) {
+        Ok((_, index)) => index.locate(path, error),
+        Err(e) => e,
+    }
+}
+
+/// Which fuzzylite a `.fll` file is read as.
+///
+/// The versions differ in the resolution an integral defuzzifier gets when the file gives
+/// none (fuzzylite 6: 100, current fuzzylite and pyfuzzylite 8: 1000). Both read with the
+/// [`Fuzzylite`](crate::defuzz::Profile::Fuzzylite) profile's defuzzifiers; the profiles
+/// that reproduce each version's maximum and bisector rules come with issue 10.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[non_exhaustive]
+pub enum FuzzyliteVersion {
+    /// Current fuzzylite (7) and pyfuzzylite 8.
+    #[default]
+    Current,
+    /// fuzzylite 6.
+    V6,
+}
+
+impl FuzzyliteVersion {
+    /// The resolution of an integral defuzzifier written without one.
+    #[must_use]
+    pub fn default_resolution(self) -> usize {
+        match self {
+            FuzzyliteVersion::Current => 1000,
+            FuzzyliteVersion::V6 => 100,
+        }
+    }
+}
+
+/// What an input with `lock-range: false` becomes.
+///
+/// fuzzylite then evaluates the terms at the raw value, which the crate cannot do yet
+/// (issue 10). Reading such a file is [`LoadError::Unsupported`] by default; `Reject` reads
+/// it as [`OutOfRange::Reject`](crate::OutOfRange::Reject): the same numbers inside the
+/// range and an error outside it, never a different number.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[non_exhaustive]
+pub enum UnlockedInputs {
+    /// [`LoadError::Unsupported`] naming the input.
+    #[default]
+    Unsupported,
+    /// [`OutOfRange::Reject`](crate::OutOfRange::Reject).
+    Reject,
+}
+
+/// Options of the `.fll` reader.
+///
+/// # Examples
+///
+/// ```
+/// use fuzzy::{Engine, FllOptions, FuzzyliteVersion, UnlockedInputs};
+/// # fn main() -> Result<(), fuzzy::Error> {
+/// let fll = "Engine: one\nInputVariable: x\n  range: 0 1\n  lock-range: false\n  term: hi Ramp 0 1\n\
+///            OutputVariable: y\n  range: 0 1\n  defuzzifier: Centroid\n  term: hi Ramp 0 1\n\
+///            RuleBlock: b\n  rule: if x is hi then y is hi\n";
+/// assert!(matches!(Engine::from_str_as(fuzzy::FileFormat::Fll, fll), Err(fuzzy::LoadError::Unsupported { .. })));
+/// let options = FllOptions::new().version(FuzzyliteVersion::V6).unlocked_inputs(UnlockedInputs::Reject);
+/// let engine = Engine::from_fll_str_with(fll, options)?;
+/// assert_eq!(engine.outputs()[0].sampling.points, 100);
+/// # Ok(()) }
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[non_exhaustive]
+pub struct FllOptions {
+    /// Which fuzzylite the file is read as.
+    pub version: FuzzyliteVersion,
+    /// What `lock-range: false` on an input becomes.
+    pub unlocked_inputs: UnlockedInputs,
+}
+
+impl FllOptions {
+    /// The defaults: current fuzzylite, unlocked inputs unsupported.
+    #[must_use]
+    pub fn new() -> Self {
+        FllOptions::default()
+    }
+
+    /// Reads the file as `version`.
+    #[must_use]
+    pub fn version(mut self, version: FuzzyliteVersion) -> Self {
+        self.version = version;
+        self
+    }
+
+    /// Sets what `lock-range: false` on an input becomes.
+    #[must_use]
+    pub fn unlocked_inputs(mut self, policy: UnlockedInputs) -> Self {
+        self.unlocked_inputs = policy;
+        self
+    }
+}
+
+impl Engine {
+    /// Loads an engine from `.fll` text with `options` (see [`FllOptions`]).
+    ///
+    /// # Errors
+    ///
+    /// As [`Engine::from_str_as`].
+    ///
+    /// # Examples
+    ///
+    /// See [`FllOptions`].
+    pub fn from_fll_str_with(src: &str, options: FllOptions) -> Result<Engine, LoadError> {
+        Self::load_fll(src, None, options)
+    }
+
+    /// Loads an engine from a `.fll` file with `options`.
+    ///
+    /// # Errors
+    ///
+    /// [`LoadError::Read`], [`LoadError::Encoding`], and as [`Engine::from_str_as`].
+    ///
+    /// # Examples
+    ///
+    /// ```no_run
+    /// use fuzzy::{Engine, FllOptions, FuzzyliteVersion};
+    /// # fn main() -> Result<(), fuzzy::Error> {
+    /// let engine = Engine::load_fll_with("tipper.fll", FllOptions::new().version(FuzzyliteVersion::V6))?;
+    /// # let _ = engine; Ok(()) }
+    /// ```
+    pub fn load_fll_with(path: impl AsRef<Path>, options: FllOptions) -> Result<Engine, LoadError> {
+        let path = path.as_ref();
+        let src = super::read_text(path)?;
+        Self::load_fll(&src, Some(path), options)
+    }
+
+    fn load_fll(src: &str, path: Option<&Path>, options: FllOptions) -> Result<Engine, LoadError> {
+        let (spec, index) = read::read(src, path, options)?;
+        Engine::from_spec(spec).map_err(|e| index.locate(path, e))
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,156 @@
+//! [`EngineSpec`] → `.fll` text, or [`LoadError::CannotHold`] naming what a `.fll` cannot
+//! hold. The sampling's point count is written as the resolution; its placement and the
+//! centroid/bisector variant are not: a `.fll` file reads with cell midpoints and the
+//! [`Fuzzylite`](crate::defuzz::Profile::Fuzzylite) profile's defuzzifiers.
+
+use core::fmt::Write as _;
+use std::format;
+use std::string::String;
+
+use super::super::LoadError;
+use super::super::text::{snorm_name, tnorm_name, write_number};
+use crate::rule::{Antecedent, Hedge, Rule};
+use crate::term::Term;
+use crate::{EngineSpec, Fallback, OutOfRange};
+
+fn cannot(item: impl Into<String>, reason: impl Into<String>) -> LoadError {
+    LoadError::CannotHold {
+        format: ".fll",
+        item: item.into(),
+        reason: reason.into(),
+    }
+}
+
+fn number(out: &mut String, x: f64) {
+    write_number(out, x, "inf");
+}
+
+/// A value fuzzylite reads back as written: one line, no comment sign, no surrounding space.
+fn plain(s: &str) -> bool {
+    !s.contains(['#', '\n', '\r', ':']) && s.trim() == s
+}
+
+/// The specification as `.fll` text.
+pub(super) fn write(spec: &EngineSpec) -> Result<String, LoadError> {
+    if !plain(&spec.name) {
+        return Err(cannot(
+            "the engine name",
+            "`#`, `:`, line breaks and surrounding spaces cannot be written",
+        ));
+    }
+    let mut s = String::with_capacity(256 + 48 * spec.rules.rules.len());
+    let _ = writeln!(s, "Engine: {}", spec.name);
+    for v in &spec.inputs {
+        let lock = match v.out_of_range {
+            OutOfRange::Clamp => "true",
+            // Read back with `UnlockedInputs::Reject`.
+            OutOfRange::Reject => "false",
+        };
+        let _ = writeln!(s, "InputVariable: {}\n  enabled: true", v.name);
+        range(&mut s, v.range.min, v.range.max);
+        let _ = writeln!(s, "  lock-range: {lock}");
+        terms(&mut s, &v.name, &v.terms)?;
+    }
+    for v in &spec.outputs {
+        let item = || format!("output `{}`", v.name);
+        let name = v
+            .defuzzifier
+            .name()
+            .ok_or_else(|| cannot(item(), "a custom defuzzifier has no fuzzylite name"))?;
+        let (default, lock_previous) = match v.fallback {
+            Fallback::Error => (f64::NAN, false),
+            Fallback::Value(x) => (x, false),
+            Fallback::Hold => (f64::NAN, true),
+        };
+        let _ = writeln!(s, "OutputVariable: {}\n  enabled: true", v.name);
+        range(&mut s, v.range.min, v.range.max);
+        let _ = writeln!(
+            s,
+            "  lock-range: false\n  aggregation: {}",
+            snorm_name(v.aggregation)
+        );
+        let _ = writeln!(s, "  defuzzifier: {name} {}", v.sampling.points);
+        s.push_str("  default: ");
+        if default.is_nan() {
+            s.push_str("nan");
+        } else {
+            number(&mut s, default);
+        }
+        let _ = writeln!(s, "\n  lock-previous: {lock_previous}");
+        terms(&mut s, &v.name, &v.terms)?;
+    }
+    let rb = &spec.rules;
+    let _ = writeln!(s, "RuleBlock: rules\n  enabled: true");
+    let _ = writeln!(
+        s,
+        "  conjunction: {}\n  disjunction: {}",
+        tnorm_name(rb.conjunction),
+        snorm_name(rb.disjunction)
+    );
+    let _ = writeln!(
+        s,
+        "  implication: {}\n  activation: General",
+        tnorm_name(rb.implication)
+    );
+    for (i, r) in rb.rules.iter().enumerate() {
+        let r = fll_rule(r).map_err(|why| cannot(format!("rule {} (`{r}`)", i + 1), why))?;
+        let _ = writeln!(s, "  rule: {r}");
+    }
+    Ok(s)
+}
+
+fn range(s: &mut String, min: f64, max: f64) {
+    s.push_str("  range: ");
+    number(s, min);
+    s.push(' ');
+    number(s, max);
+    s.push('\n');
+}
+
+fn terms(s: &mut String, variable: &str, terms: &[Term]) -> Result<(), LoadError> {
+    for t in terms {
+        let shape = t.shape();
+        let info = shape.info();
+        let Some(f) = info.fuzzylite().first() else {
+            let item = format!("term `{}` of `{variable}`", t.name());
+            return Err(cannot(
+                item,
+                format!("fuzzylite has no `{}` term", info.name()),
+            ));
+        };
+        let _ = write!(s, "  term: {} {}", t.name(), f.name());
+        for p in info.to_foreign(f, shape) {
+            s.push(' ');
+            number(s, p);
+        }
+        s.push('\n');
+    }
+    Ok(())
+}
+
+/// The rule in fuzzylite's grammar: `not` only as a hedge before a term, so `not (x is A)`
+/// becomes `x is not A`; `not` over `and`/`or` and hedges before `any` have no form.
+fn fll_rule(r: &Rule) -> Result<Rule, &'static str> {
+    fn go(a: &Antecedent) -> Result<Antecedent, &'static str> {
+        match a {
+            Antecedent::Is(p) if p.term.is_none() && !p.hedges.is_empty() => {
+                Err("hedges before `any` (the crate drops them; fuzzylite does not)")
+            }
+            Antecedent::Is(_) => Ok(a.clone()),
+            Antecedent::Not(inner) => match &**inner {
+                Antecedent::Is(p) if p.term.is_some() => {
+                    let mut p = p.clone();
+                    p.hedges.insert(0, Hedge::Not);
+                    Ok(Antecedent::Is(p))
+                }
+                _ => Err("fuzzylite has `not` only before a term"),
+            },
+            Antecedent::And(l, r) => Ok(go(l)?.and(go(r)?)),
+            Antecedent::Or(l, r) => Ok(go(l)?.or(go(r)?)),
+        }
+    }
+    Ok(Rule {
+        antecedent: go(&r.antecedent)?,
+        ..r.clone()
+    })
+}
