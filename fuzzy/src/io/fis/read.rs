@@ -404,6 +404,15 @@ impl Variable {
             field: field.into(),
             within: Within(within.clone()),
         };
+        for e in &s.entries {
+            let numbered = e
+                .key
+                .strip_prefix("MF")
+                .is_some_and(|n| n.parse::<usize>().is_ok());
+            if !numbered && !matches!(e.key, "Name" | "Range" | "NumMFs") {
+                return Err(unknown_key(path, e.pos(), e.key, &within, VARIABLE_KEYS));
+            }
+        }
         let name = s
             .entries
             .iter()
