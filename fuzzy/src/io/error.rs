@@ -100,7 +100,7 @@ pub enum LoadError {
         source: std::io::Error,
     },
     /// The file is not UTF-8 text.
-    #[error("{at}: not UTF-8 text (a rule base is a RON text file)")]
+    #[error("{at}: not UTF-8 text (a rule base is a text file)")]
     Encoding {
         /// The first byte that is not UTF-8.
         at: Location,

@@ -56,7 +56,7 @@ use crate::{Engine, EngineSpec, SpecError};
 
 /// A file format: text → [`EngineSpec`] with located errors, and back.
 ///
-/// The seam every format implements (RON today; MATLAB `.fis` and fuzzylite `.fll` next).
+/// The seam every format implements (RON, MATLAB `.fis`, fuzzylite `.fll`).
 /// `read` checks what only the text can place (names, shapes, rules, its own limits) and
 /// returns a specification; the caller compiles it and hands a compile error to `locate`,
 /// which places it in the same text.
@@ -166,14 +166,14 @@ impl Engine {
         load_str(&ron::RON, src, None)
     }
 
-    /// Loads an engine from a file in the format its extension names (`.ron`, in any case);
-    /// errors name the file.
+    /// Loads an engine from a file in the format its extension names (`.ron`, `.fis` or
+    /// `.fll`, in any case; see [`FileFormat`]); errors name the file.
     ///
     /// # Errors
     ///
     /// [`LoadError::UnknownFormat`] for any other extension, [`LoadError::Read`] if the file
     /// cannot be read, [`LoadError::Encoding`] if it is not UTF-8, and otherwise as
-    /// [`Engine::from_ron_str`].
+    /// [`Engine::from_ron_str`] (or [`Engine::from_str_as`] for the other formats).
     ///
     /// # Examples
     ///

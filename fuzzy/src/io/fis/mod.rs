@@ -6,6 +6,8 @@
 //! `docs/FORMATS.md` has the mapping tables and what a `.fis` cannot hold.
 
 mod read;
+mod rule;
+mod variable;
 mod write;
 
 use std::path::Path;
