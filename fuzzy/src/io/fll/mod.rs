@@ -85,8 +85,8 @@ pub enum UnlockedInputs {
 /// use fuzzy::{Engine, FllOptions, FuzzyliteVersion, UnlockedInputs};
 /// # fn main() -> Result<(), fuzzy::Error> {
 /// let fll = "Engine: one\nInputVariable: x\n  range: 0 1\n  lock-range: false\n  term: hi Ramp 0 1\n\
-///            OutputVariable: y\n  range: 0 1\n  defuzzifier: Centroid\n  term: hi Ramp 0 1\n\
-///            RuleBlock: b\n  rule: if x is hi then y is hi\n";
+///            OutputVariable: y\n  range: 0 1\n  aggregation: Maximum\n  defuzzifier: Centroid\n\
+///            term: hi Ramp 0 1\nRuleBlock: b\n  implication: Minimum\n  rule: if x is hi then y is hi\n";
 /// assert!(matches!(Engine::from_str_as(fuzzy::FileFormat::Fll, fll), Err(fuzzy::LoadError::Unsupported { .. })));
 /// let options = FllOptions::new().version(FuzzyliteVersion::V6).unlocked_inputs(UnlockedInputs::Reject);
 /// let engine = Engine::from_fll_str_with(fll, options)?;
