@@ -32,6 +32,7 @@ use crate::rule::{Hedge, Rule, RuleBase};
 use crate::term::Shape;
 use crate::variable::{Fallback, InputVariable, OutOfRange, OutputVariable, Universe};
 
+#[cfg(feature = "std")]
 pub(crate) use build::{MAX_POINTS, MAX_SAMPLES};
 pub use error::{EvalError, SpecError};
 pub use eval::Scratch;
