@@ -1,0 +1,536 @@
+//! `.fll` text → [`EngineSpec`], with fuzzylite's semantics: cell-midpoint sampling at the
+//! written resolution (or the version's default), the fuzzylite profile's defuzzifiers,
+//! `default`/`lock-previous` as the output's fallback, `lock-range` as the input's policy.
+
+use std::format;
+use std::path::Path;
+use std::string::{String, ToString};
+use std::vec::Vec;
+
+use super::super::text::{Index, Pos, at, column, find_snorm, find_tnorm, number, syntax};
+use super::super::{LoadError, Within};
+use super::FllOptions;
+use super::finish::{finish, hedged_any, norm_error, term};
+use crate::defuzz::{Method, Profile};
+use crate::norm::{SNormKind, TNormKind};
+use crate::rule::parse_rule;
+use crate::suggest::{Names, suggest};
+use crate::{EngineSpec, Fallback, InputVariable, OutOfRange, OutputVariable, Universe};
+
+/// Integral defuzzifiers by the crate's (= fuzzylite's) names.
+pub(super) const METHODS: [Method; 5] = [
+    Method::Centroid,
+    Method::Bisector,
+    Method::MeanOfMaximum,
+    Method::SmallestOfMaximum,
+    Method::LargestOfMaximum,
+];
+
+/// fuzzylite names the crate cannot represent yet (issue 10).
+const TS_DEFUZZIFIERS: &[&str] = &[
+    "WeightedAverage",
+    "WeightedSum",
+    "WeightedAverageCustom",
+    "WeightedSumCustom",
+];
+pub(super) const TS_TERMS: &[&str] = &["Linear", "Function", "Arc", "SemiEllipse"];
+
+const ENGINE_KEYS: &[&str] = &[
+    "Engine",
+    "description",
+    "InputVariable",
+    "OutputVariable",
+    "RuleBlock",
+];
+const INPUT_KEYS: &[&str] = &["description", "enabled", "range", "lock-range", "term"];
+const OUTPUT_KEYS: &[&str] = &[
+    "description",
+    "enabled",
+    "range",
+    "lock-range",
+    "aggregation",
+    "defuzzifier",
+    "default",
+    "lock-previous",
+    "term",
+];
+const BLOCK_KEYS: &[&str] = &[
+    "description",
+    "enabled",
+    "conjunction",
+    "disjunction",
+    "implication",
+    "activation",
+    "rule",
+];
+
+#[derive(Clone, Copy, PartialEq)]
+enum Section {
+    Engine,
+    Input,
+    Output,
+    Block,
+}
+
+/// An output's fields until the end of the file.
+pub(super) struct Output {
+    pub(super) method: Option<(Method, Option<usize>)>,
+    pub(super) default: f64,
+    pub(super) default_pos: Pos,
+    pub(super) lock_previous: bool,
+    pub(super) aggregation: Option<SNormKind>,
+}
+
+pub(super) struct Block {
+    pub(super) conjunction: Option<TNormKind>,
+    pub(super) disjunction: Option<SNormKind>,
+    pub(super) implication: Option<TNormKind>,
+    pub(super) pos: [Pos; 3],
+}
+
+fn bool_of(
+    path: Option<&Path>,
+    pos: Pos,
+    key: &str,
+    v: &str,
+    within: &str,
+) -> Result<bool, LoadError> {
+    match v {
+        "true" => Ok(true),
+        "false" => Ok(false),
+        _ => Err(syntax(
+            path,
+            pos,
+            format!("`{key}`: expected `true` or `false`, found `{v}`"),
+            within,
+        )),
+    }
+}
+
+pub(super) fn unknown(
+    path: Option<&Path>,
+    pos: Pos,
+    kind: &str,
+    found: &str,
+    within: &str,
+    known: &[&str],
+) -> LoadError {
+    LoadError::UnknownVariant {
+        at: at(path, pos),
+        kind: kind.into(),
+        found: found.to_string(),
+        within: Within(within.to_string()),
+        suggestion: suggest(found, known.iter().copied()),
+        expected: Names(known.iter().map(|k| (*k).to_string()).collect()),
+    }
+}
+
+pub(super) fn unsupported(
+    path: Option<&Path>,
+    pos: Pos,
+    item: String,
+    feature: impl Into<String>,
+) -> LoadError {
+    LoadError::Unsupported {
+        at: at(path, pos),
+        item,
+        feature: feature.into(),
+    }
+}
+
+/// Reads a `.fll` text; the index places later compile errors.
+#[allow(clippy::too_many_lines)]
+pub(super) fn read(
+    src: &str,
+    path: Option<&Path>,
+    options: FllOptions,
+) -> Result<(EngineSpec, Index), LoadError> {
+    let mut spec = EngineSpec::default();
+    let mut index = Index::default();
+    let mut section = Section::Engine;
+    let mut outputs: Vec<Output> = Vec::new();
+    let mut locks: Vec<(bool, Pos)> = Vec::new();
+    let mut ranges: Vec<bool> = Vec::new();
+    let mut block: Option<Block> = None;
+    let mut within = String::new();
+    let mut engine_seen = false;
+    for (i, raw) in src.lines().enumerate() {
+        let no = i + 1;
+        let line = raw.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let Some((key, value)) = line.split_once(':') else {
+            return Err(syntax(
+                path,
+                (no, column(raw, line)),
+                "expected `key: value`",
+                &within,
+            ));
+        };
+        let (key, value) = (key.trim(), value.trim());
+        let kpos = (no, column(raw, key));
+        let vpos = (
+            no,
+            if value.is_empty() {
+                column(raw, key) + key.chars().count() + 1
+            } else {
+                column(raw, value)
+            },
+        );
+        let known = match section {
+            Section::Engine => ENGINE_KEYS,
+            Section::Input => INPUT_KEYS,
+            Section::Output => OUTPUT_KEYS,
+            Section::Block => BLOCK_KEYS,
+        };
+        let header = matches!(
+            key,
+            "Engine" | "InputVariable" | "OutputVariable" | "RuleBlock"
+        );
+        if !header && !known.contains(&key) {
+            return Err(LoadError::UnknownField {
+                at: at(path, kpos),
+                field: key.to_string(),
+                within: Within(within.clone()),
+                suggestion: suggest(key, known.iter().copied()),
+                expected: Names(known.iter().map(|k| (*k).to_string()).collect()),
+            });
+        }
+        let item = || match section {
+            Section::Engine => "the engine".to_string(),
+            Section::Input => format!(
+                "input `{}`",
+                spec.inputs.last().map_or("", |v| v.name.as_str())
+            ),
+            Section::Output => format!(
+                "output `{}`",
+                spec.outputs.last().map_or("", |v| v.name.as_str())
+            ),
+            Section::Block => "the rule block".to_string(),
+        };
+        match key {
+            "Engine" => {
+                if engine_seen || section != Section::Engine {
+                    return Err(LoadError::DuplicateField {
+                        at: at(path, kpos),
+                        field: "Engine".into(),
+                        within: Within::default(),
+                    });
+                }
+                engine_seen = true;
+                spec.name = value.to_string();
+            }
+            "InputVariable" | "OutputVariable" => {
+                let name = value.to_string();
+                if let Some((_, first)) = index.variables.iter().find(|(n, _)| *n == name) {
+                    return Err(LoadError::DuplicateName {
+                        at: at(path, vpos),
+                        first: at(path, *first),
+                        kind: "a variable".into(),
+                        name,
+                    });
+                }
+                index.variables.push((name.clone(), vpos));
+                ranges.push(false);
+                within = format!("{key}: {name}");
+                if key == "InputVariable" {
+                    if !spec.outputs.is_empty() || block.is_some() {
+                        return Err(syntax(
+                            path,
+                            kpos,
+                            "input variables come before outputs and rule blocks",
+                            "",
+                        ));
+                    }
+                    section = Section::Input;
+                    locks.push((false, vpos));
+                    spec.inputs.push(InputVariable {
+                        name,
+                        range: Universe::new(0.0, 0.0),
+                        out_of_range: OutOfRange::Clamp,
+                        terms: Vec::new(),
+                    });
+                } else {
+                    if block.is_some() {
+                        return Err(syntax(
+                            path,
+                            kpos,
+                            "output variables come before rule blocks",
+                            "",
+                        ));
+                    }
+                    section = Section::Output;
+                    let profile = Profile::Fuzzylite;
+                    outputs.push(Output {
+                        method: None,
+                        default: f64::NAN,
+                        default_pos: vpos,
+                        lock_previous: false,
+                        aggregation: None,
+                    });
+                    spec.outputs.push(OutputVariable {
+                        name,
+                        range: Universe::new(0.0, 0.0),
+                        aggregation: SNormKind::Maximum,
+                        defuzzifier: profile.defuzzifier(Method::Centroid),
+                        sampling: profile.sampling(),
+                        fallback: Fallback::Error,
+                        terms: Vec::new(),
+                    });
+                }
+            }
+            "RuleBlock" => {
+                if block.is_some() {
+                    return Err(unsupported(
+                        path,
+                        kpos,
+                        format!("rule block `{value}`"),
+                        "several rule blocks",
+                    ));
+                }
+                section = Section::Block;
+                within = format!("RuleBlock: {value}");
+                block = Some(Block {
+                    conjunction: None,
+                    disjunction: None,
+                    implication: None,
+                    pos: [kpos; 3],
+                });
+            }
+            "description" => {}
+            "enabled" => {
+                if !bool_of(path, vpos, key, value, &within)? {
+                    return Err(unsupported(path, vpos, item(), "`enabled: false`"));
+                }
+            }
+            "range" => {
+                let v: Vec<&str> = value.split_whitespace().collect();
+                let nums: Option<Vec<f64>> = v.iter().map(|t| number(t)).collect();
+                let (Some([min, max]), 2) = (
+                    nums.as_deref().and_then(|n| <[f64; 2]>::try_from(n).ok()),
+                    v.len(),
+                ) else {
+                    return Err(syntax(
+                        path,
+                        vpos,
+                        format!("`range`: expected two numbers, found `{value}`"),
+                        &within,
+                    ));
+                };
+                let r = Universe::new(min, max);
+                if let Some(f) = ranges.last_mut() {
+                    *f = true;
+                }
+                match section {
+                    Section::Input => spec.inputs.last_mut().iter_mut().for_each(|v| v.range = r),
+                    _ => spec.outputs.last_mut().iter_mut().for_each(|v| v.range = r),
+                }
+            }
+            "lock-range" => {
+                let lock = bool_of(path, vpos, key, value, &within)?;
+                if section == Section::Output {
+                    if lock {
+                        return Err(unsupported(
+                            path,
+                            vpos,
+                            item(),
+                            "output locking (`lock-range: true` on an output)",
+                        ));
+                    }
+                } else if let Some(l) = locks.last_mut() {
+                    *l = (lock, vpos);
+                }
+            }
+            "term" => {
+                let term = term(path, raw, value, vpos, &within, &item())?;
+                let variable = index
+                    .variables
+                    .last()
+                    .map(|(n, _)| n.clone())
+                    .unwrap_or_default();
+                if let Some((_, _, first)) = index
+                    .terms
+                    .iter()
+                    .find(|(v, t, _)| *v == variable && t == term.name())
+                {
+                    return Err(LoadError::DuplicateName {
+                        at: at(path, vpos),
+                        first: at(path, *first),
+                        kind: format!("a term of `{variable}`"),
+                        name: term.name().to_string(),
+                    });
+                }
+                index.terms.push((variable, term.name().to_string(), vpos));
+                match section {
+                    Section::Input => spec
+                        .inputs
+                        .last_mut()
+                        .iter_mut()
+                        .for_each(|v| v.terms.push(term.clone())),
+                    _ => spec
+                        .outputs
+                        .last_mut()
+                        .iter_mut()
+                        .for_each(|v| v.terms.push(term.clone())),
+                }
+            }
+            "aggregation" => {
+                let o = outputs.last_mut();
+                let k = if value == "none" {
+                    return Err(unsupported(
+                        path,
+                        vpos,
+                        item(),
+                        "`aggregation: none` (Takagi–Sugeno outputs)",
+                    ));
+                } else {
+                    find_snorm(value)
+                        .ok_or_else(|| norm_error(path, vpos, "S-norm", value, &within))?
+                };
+                o.into_iter().for_each(|o| o.aggregation = Some(k));
+            }
+            "defuzzifier" => {
+                let mut t = value.split_whitespace();
+                let name = t.next().unwrap_or("");
+                let method = METHODS
+                    .into_iter()
+                    .find(|m| Profile::Default.defuzzifier(*m).name() == Some(name));
+                let Some(method) = method else {
+                    if TS_DEFUZZIFIERS.contains(&name) {
+                        return Err(unsupported(
+                            path,
+                            vpos,
+                            item(),
+                            format!("Takagi–Sugeno and Tsukamoto outputs (`{value}`)"),
+                        ));
+                    }
+                    let mut known: Vec<&str> = crate::defuzz::DefuzzifierKind::names().to_vec();
+                    known.extend_from_slice(TS_DEFUZZIFIERS);
+                    return Err(unknown(path, vpos, "defuzzifier", name, &within, &known));
+                };
+                let resolution = match t.next() {
+                    None => None,
+                    Some(r) => Some(r.parse::<usize>().map_err(|_| {
+                        syntax(
+                            path,
+                            (no, column(raw, r)),
+                            format!("`defuzzifier`: expected a resolution, found `{r}`"),
+                            &within,
+                        )
+                    })?),
+                };
+                if let Some(extra) = t.next() {
+                    return Err(syntax(
+                        path,
+                        (no, column(raw, extra)),
+                        format!("`defuzzifier`: unexpected `{extra}`"),
+                        &within,
+                    ));
+                }
+                outputs
+                    .last_mut()
+                    .into_iter()
+                    .for_each(|o| o.method = Some((method, resolution)));
+            }
+            "default" => {
+                let d = number(value).ok_or_else(|| {
+                    syntax(
+                        path,
+                        vpos,
+                        format!("`default`: expected a number or `nan`, found `{value}`"),
+                        &within,
+                    )
+                })?;
+                outputs.last_mut().into_iter().for_each(|o| {
+                    o.default = d;
+                    o.default_pos = vpos;
+                });
+            }
+            "lock-previous" => {
+                let b = bool_of(path, vpos, key, value, &within)?;
+                outputs
+                    .last_mut()
+                    .into_iter()
+                    .for_each(|o| o.lock_previous = b);
+            }
+            "conjunction" | "implication" => {
+                let k = if value == "none" {
+                    None
+                } else {
+                    Some(
+                        find_tnorm(value)
+                            .ok_or_else(|| norm_error(path, vpos, "T-norm", value, &within))?,
+                    )
+                };
+                if let Some(b) = block.as_mut() {
+                    if key == "conjunction" {
+                        (b.conjunction, b.pos[0]) = (k, vpos);
+                    } else {
+                        (b.implication, b.pos[2]) = (k, vpos);
+                    }
+                }
+            }
+            "disjunction" => {
+                let k = if value == "none" {
+                    None
+                } else {
+                    Some(
+                        find_snorm(value)
+                            .ok_or_else(|| norm_error(path, vpos, "S-norm", value, &within))?,
+                    )
+                };
+                if let Some(b) = block.as_mut() {
+                    (b.disjunction, b.pos[1]) = (k, vpos);
+                }
+            }
+            "activation" => {
+                if value != "General" {
+                    return Err(unsupported(
+                        path,
+                        vpos,
+                        item(),
+                        format!("activation method `{value}`"),
+                    ));
+                }
+            }
+            "rule" => {
+                let n = spec.rules.rules.len();
+                let start = (no, vpos.1);
+                let rule = parse_rule(value, n).map_err(|error| {
+                    let col = match &error {
+                        crate::RuleError::Syntax { column, .. } => *column,
+                        _ => 1,
+                    };
+                    LoadError::Rule {
+                        at: at(path, (no, start.1 + col - 1)),
+                        error,
+                    }
+                })?;
+                if hedged_any(&rule.antecedent) {
+                    return Err(unsupported(
+                        path,
+                        start,
+                        format!("rule {}", n + 1),
+                        "hedges before `any` (`not any` is 0 in fuzzylite)",
+                    ));
+                }
+                index.rules.push(start);
+                spec.rules.rules.push(rule);
+            }
+            _ => {
+                return Err(LoadError::UnknownField {
+                    at: at(path, kpos),
+                    field: key.to_string(),
+                    within: Within(within.clone()),
+                    suggestion: suggest(key, known.iter().copied()),
+                    expected: Names(known.iter().map(|k| (*k).to_string()).collect()),
+                });
+            }
+        }
+    }
+    finish(
+        &mut spec, &index, path, options, &outputs, &locks, &ranges, block,
+    )?;
+    Ok((spec, index))
+}
