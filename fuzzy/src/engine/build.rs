@@ -16,7 +16,8 @@ use crate::variable::Fallback;
 /// so that every engine built in code can be saved and loaded again.
 pub(crate) const MAX_POINTS: usize = 1_000_000;
 
-/// Most pre-sampled values (grid points × terms) of all outputs of one engine together:
+/// Most pre-sampled values (grid points, rounded up to whole blocks of 16, × terms) of all
+/// outputs of one engine together:
 /// 2²⁴ doubles = 128 MiB of tables. Real rule bases use a few thousand per output; the
 /// limit turns a typo such as `points: 1e12`, or a file with thousands of outputs, into an
 /// error instead of an allocation failure.
@@ -67,6 +68,7 @@ pub(super) fn compile(spec: EngineSpec) -> Result<Engine, SpecError> {
         stack_depth,
         total_points,
         activations,
+        id: super::EngineId::fresh(),
     })
 }
 
@@ -114,13 +116,22 @@ fn compile_outputs(spec: &EngineSpec) -> Result<Outputs, SpecError> {
                 min,
                 max: MAX_POINTS,
             })?;
-        if let Fallback::Value(value) = v.fallback
-            && !value.is_finite()
-        {
-            return Err(SpecError::Fallback {
-                variable: v.name.clone(),
-                value,
-            });
+        if let Fallback::Value(value) = v.fallback {
+            if !value.is_finite() {
+                return Err(SpecError::Fallback {
+                    variable: v.name.clone(),
+                    value,
+                });
+            }
+            // Every result lies in the output's universe, the fallback too.
+            if !v.range.contains(value) {
+                return Err(SpecError::FallbackOutside {
+                    variable: v.name.clone(),
+                    value,
+                    min: v.range.min,
+                    max: v.range.max,
+                });
+            }
         }
         let points = grid.len();
         const BLOCK: usize = super::eval::BLOCK;
@@ -174,19 +185,35 @@ fn compile_outputs(spec: &EngineSpec) -> Result<Outputs, SpecError> {
 
 /// Points × terms over all outputs within `MAX_SAMPLES`, checked before any table is made.
 fn check_table_budget(spec: &EngineSpec) -> Result<(), SpecError> {
+    table_budget(
+        spec.outputs
+            .iter()
+            .map(|v| (v.name.as_str(), v.sampling.points, v.terms.len())),
+    )
+}
+
+/// The samples a table of `points` stores per term: whole blocks of `eval::BLOCK` (a
+/// 2-point output stores 16 per term, and the budget counts 16, issue 14, I3).
+pub(crate) fn stored_points(points: usize) -> usize {
+    const BLOCK: usize = super::eval::BLOCK;
+    points.div_ceil(BLOCK) * BLOCK
+}
+
+/// [`check_table_budget`] over `(name, points, terms)` of each output.
+fn table_budget<'a>(
+    outputs: impl IntoIterator<Item = (&'a str, usize, usize)>,
+) -> Result<(), SpecError> {
     let mut sampled: usize = 0;
-    for v in &spec.outputs {
-        let points = v.sampling.points;
-        sampled = points
-            .min(MAX_POINTS + 1)
-            .checked_mul(v.terms.len())
+    for (name, points, terms) in outputs {
+        sampled = stored_points(points.min(MAX_POINTS + 1))
+            .checked_mul(terms)
             .and_then(|n| n.checked_add(sampled))
             .unwrap_or(usize::MAX);
         if sampled > MAX_SAMPLES && points <= MAX_POINTS {
             return Err(SpecError::TooLarge {
-                variable: v.name.clone(),
+                variable: name.to_string(),
                 points,
-                terms: v.terms.len(),
+                terms,
                 max: MAX_SAMPLES,
             });
         }
@@ -224,7 +251,8 @@ fn check_name(kind: &str, name: &str) -> Result<(), SpecError> {
 
 fn check_variable(name: &str, min: f64, max: f64, terms: &[Term]) -> Result<(), SpecError> {
     check_name("variable", name)?;
-    for t in terms {
+    // The kind is formatted only for the error: a variable may have very many terms.
+    if let Some(t) = terms.iter().find(|t| !crate::rule::is_valid_name(t.name())) {
         check_name(&format!("term of `{name}`"), t.name())?;
     }
     if !(min.is_finite() && max.is_finite() && min < max) {
@@ -240,4 +268,32 @@ fn check_variable(name: &str, min: f64, max: f64, terms: &[Term]) -> Result<(), 
         });
     }
     check_unique(&format!("term of `{name}`"), terms.iter().map(Term::name))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// I3: tables are stored in whole blocks of `BLOCK` samples, so a 2-point output with
+    /// 2²⁰ + 1 terms stores 16 × (2²⁰ + 1) > 2²⁴ samples; counting 2 per term let it (and
+    /// 8 outputs like it: 48 s, 2.75 GB) through.
+    #[test]
+    fn the_sample_budget_counts_what_the_tables_store() {
+        const BLOCK: usize = super::super::eval::BLOCK;
+        let terms = MAX_SAMPLES / BLOCK;
+        assert!(table_budget([("y", 2, terms)]).is_ok());
+        assert!(table_budget([("y", BLOCK, terms)]).is_ok());
+        for (points, terms) in [(2, terms + 1), (BLOCK + 1, terms), (1, terms + 1)] {
+            let e = table_budget([("y", points, terms)]).unwrap_err();
+            assert!(
+                matches!(&e, SpecError::TooLarge { variable, points: p, .. } if variable == "y" && *p == points),
+                "{points} x {terms}: {e:?}"
+            );
+        }
+        // Over all outputs: the one that crosses the limit is named.
+        let half = terms / 2;
+        assert!(table_budget([("a", 2, half), ("b", 2, half)]).is_ok());
+        let e = table_budget([("a", 2, half), ("b", 2, half), ("c", 2, 1)]).unwrap_err();
+        assert!(matches!(&e, SpecError::TooLarge { variable, .. } if variable == "c"), "{e:?}");
+    }
 }

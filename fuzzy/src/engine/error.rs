@@ -80,6 +80,18 @@ pub enum SpecError {
         /// The value given.
         value: f64,
     },
+    /// A fallback value outside the output's universe (results always lie in the universe).
+    #[error("output `{variable}`: fallback value {value:?} is outside its universe [{min:?}, {max:?}]")]
+    FallbackOutside {
+        /// The output variable.
+        variable: String,
+        /// The value given.
+        value: f64,
+        /// Universe lower bound.
+        min: f64,
+        /// Universe upper bound.
+        max: f64,
+    },
     /// The engine has no input or no output variable.
     #[error("an engine needs at least one {kind} variable")]
     Empty {

@@ -28,7 +28,7 @@ pub struct Scratch {
     spans: Vec<Range<usize>>,
     last: Vec<Option<f64>>,
     /// [`Engine::identity`] of the engine the buffers were last used with (0: none).
-    owner: usize,
+    owner: u64,
 }
 
 impl Scratch {

@@ -24,6 +24,7 @@ use alloc::string::String;
 use alloc::sync::Arc;
 use alloc::vec::Vec;
 use core::ops::Range;
+use core::sync::atomic::{AtomicU64, Ordering};
 
 use crate::Error;
 use crate::defuzz::{DefuzzifierKind, Grid};
@@ -32,7 +33,7 @@ use crate::rule::{Hedge, Rule, RuleBase};
 use crate::term::Shape;
 use crate::variable::{Fallback, InputVariable, OutOfRange, OutputVariable, Universe};
 
-pub(crate) use build::{MAX_POINTS, MAX_SAMPLES};
+pub(crate) use build::{MAX_POINTS, MAX_SAMPLES, stored_points};
 pub use error::{EvalError, SpecError};
 pub use eval::Scratch;
 
@@ -98,6 +99,37 @@ pub struct Engine {
     /// aggregated set in `Scratch`).
     total_points: usize,
     activations: usize,
+    /// Tells this engine apart from every other for [`Scratch`]'s held outputs.
+    id: EngineId,
+}
+
+/// A number no other engine value of this process has had: drawn from a global counter when
+/// an engine is built, and again when it is cloned (a clone holds its own outputs).
+///
+/// It replaces the heap address of the compiled outputs, which a later engine could reuse
+/// once the first was dropped, and then inherit its held values (issue 14, D1). A 64-bit
+/// counter does not wrap in practice: at 10⁹ engines a second, 584 years.
+#[derive(Debug, PartialEq, Eq)]
+pub(crate) struct EngineId(u64);
+
+static NEXT_ID: AtomicU64 = AtomicU64::new(1);
+
+impl EngineId {
+    /// A fresh id, never 0 (0 is a [`Scratch`] that has served no engine).
+    pub(crate) fn fresh() -> Self {
+        // Relaxed: only uniqueness matters, and `fetch_add` gives it in any ordering.
+        EngineId(NEXT_ID.fetch_add(1, Ordering::Relaxed))
+    }
+
+    pub(crate) fn get(&self) -> u64 {
+        self.0
+    }
+}
+
+impl Clone for EngineId {
+    fn clone(&self) -> Self {
+        EngineId::fresh()
+    }
 }
 
 // The concurrency guarantee, checked by the compiler rather than by a test that cannot fail.
@@ -276,10 +308,10 @@ impl Engine {
         self
     }
 
-    /// An identity for this engine value while it lives: the address of its compiled outputs
-    /// (a heap allocation, so it survives moves; a clone gets its own). Never 0.
-    pub(super) fn identity(&self) -> usize {
-        self.outputs.as_ptr().addr()
+    /// An identity for this engine value, unique in the process (a clone gets its own).
+    /// Never 0.
+    pub(super) fn identity(&self) -> u64 {
+        self.id.get()
     }
 
     /// A scratch buffer sized for this engine.

@@ -1,6 +1,7 @@
 //! Compilation of the rules: each antecedent to a postfix program over the input degrees,
 //! each consequent resolved to its output term, every name checked with a suggestion.
 
+use alloc::collections::BTreeMap;
 use alloc::string::ToString;
 use alloc::vec::Vec;
 
@@ -34,6 +35,7 @@ pub(super) fn compile_rules(
 ) -> Result<Rules, SpecError> {
     let mut c = Compiler {
         spec,
+        names: Resolver::new(spec),
         ops: Vec::new(),
         hedges: Vec::new(),
         depth: 0,
@@ -79,8 +81,8 @@ pub(super) fn compile_rules(
         });
         for q in &rule.consequents {
             let col = q.variable_span.0.unwrap_or(0);
-            let output = match spec.outputs.iter().position(|v| v.name == q.variable) {
-                Some(o) => o,
+            let output = match c.names.outputs.get(q.variable.as_str()) {
+                Some(&o) => o,
                 None => {
                     return Err(c
                         .unknown_variable(index, &text, col, &q.variable, false)
@@ -89,6 +91,7 @@ pub(super) fn compile_rules(
             };
             let variable = &spec.outputs[output];
             let term = find_term(
+                &c.names.output_terms[output],
                 &variable.terms,
                 &variable.name,
                 &q.term,
@@ -181,7 +184,49 @@ fn depth(a: &Antecedent, limit: usize) -> usize {
     deepest
 }
 
+/// Every name a rule can use, resolved through maps: loading stays linear in names × rules
+/// (a linear search per name made a 64k-term, 64k-rule file take 68 s; issue 14, D2).
+struct Resolver<'a> {
+    inputs: BTreeMap<&'a str, usize>,
+    outputs: BTreeMap<&'a str, usize>,
+    /// Per input, its terms by name.
+    input_terms: Vec<BTreeMap<&'a str, usize>>,
+    /// Per output, its terms by name.
+    output_terms: Vec<BTreeMap<&'a str, usize>>,
+    /// Per input, the index of its first term in the concatenated degrees.
+    offsets: Vec<usize>,
+}
+
+impl<'a> Resolver<'a> {
+    fn new(spec: &'a EngineSpec) -> Self {
+        // The first of equal names wins, as a search from the start would (compile has
+        // already rejected duplicates).
+        fn index<'a>(names: impl Iterator<Item = &'a str>) -> BTreeMap<&'a str, usize> {
+            let mut map = BTreeMap::new();
+            for (i, name) in names.enumerate() {
+                map.entry(name).or_insert(i);
+            }
+            map
+        }
+        let terms = |v: &'a [Term]| index(v.iter().map(Term::name));
+        let mut offsets = Vec::with_capacity(spec.inputs.len());
+        let mut offset = 0;
+        for v in &spec.inputs {
+            offsets.push(offset);
+            offset += v.terms.len();
+        }
+        Resolver {
+            inputs: index(spec.inputs.iter().map(|v| v.name.as_str())),
+            outputs: index(spec.outputs.iter().map(|v| v.name.as_str())),
+            input_terms: spec.inputs.iter().map(|v| terms(&v.terms)).collect(),
+            output_terms: spec.outputs.iter().map(|v| terms(&v.terms)).collect(),
+            offsets,
+        }
+    }
+}
+
 fn find_term(
+    by_name: &BTreeMap<&str, usize>,
     terms: &[Term],
     variable: &str,
     term: &str,
@@ -189,9 +234,9 @@ fn find_term(
     text: &str,
     span: Span,
 ) -> Result<usize, RuleError> {
-    terms
-        .iter()
-        .position(|t| t.name() == term)
+    by_name
+        .get(term)
+        .copied()
         .ok_or_else(|| RuleError::UnknownTerm {
             rule,
             text: text.to_string(),
@@ -205,6 +250,7 @@ fn find_term(
 
 struct Compiler<'a> {
     spec: &'a EngineSpec,
+    names: Resolver<'a>,
     ops: Vec<Op>,
     hedges: Vec<crate::rule::Hedge>,
     /// Current and deepest evaluation-stack depth.
@@ -240,7 +286,7 @@ impl Compiler<'_> {
         match a {
             Antecedent::Is(p) => {
                 let col = p.variable_span.0.unwrap_or(0);
-                let Some(input) = self.spec.inputs.iter().position(|v| v.name == p.variable) else {
+                let Some(&input) = self.names.inputs.get(p.variable.as_str()) else {
                     return Err(self
                         .unknown_variable(rule, text, col, &p.variable, true)
                         .into());
@@ -256,13 +302,11 @@ impl Compiler<'_> {
                     }
                     Some(term) => {
                         let v = &self.spec.inputs[input];
-                        let t = find_term(&v.terms, &v.name, term, rule, text, p.term_span)?;
-                        let offset: usize = self.spec.inputs[..input]
-                            .iter()
-                            .map(|v| v.terms.len())
-                            .sum();
+                        let by_name = &self.names.input_terms[input];
+                        let t =
+                            find_term(by_name, &v.terms, &v.name, term, rule, text, p.term_span)?;
                         self.push(Op::Load {
-                            degree: offset + t,
+                            degree: self.names.offsets[input] + t,
                             hedges,
                         });
                     }

@@ -92,7 +92,11 @@ fn format_of(path: &Path) -> Result<&'static Format, LoadError> {
 }
 
 /// Reads, validates and compiles a text in `format`.
+///
+/// A leading UTF-8 byte-order mark (which some Windows editors write) is skipped, so the
+/// file loads as it would without it and positions count from the character after it.
 fn load_str(format: &Format, src: &str, path: Option<&Path>) -> Result<Engine, LoadError> {
+    let src = src.strip_prefix('\u{feff}').unwrap_or(src);
     let spec = (format.read)(src, path)?;
     Engine::from_spec(spec).map_err(|e| (format.locate)(src, path, e))
 }

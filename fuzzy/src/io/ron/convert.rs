@@ -6,15 +6,15 @@ use std::string::ToString;
 use std::vec::Vec;
 
 use super::file::{EngineIn, Ordered};
-use super::locate::{field, key};
+use super::locate::{Seg, field, key};
 use super::shape::RawShape;
 use super::source::Source;
 use crate::defuzz::Sampling;
 // The engine's own limits (points per output; points × terms over all outputs), checked
 // here first so that the error points at the `sampling` field.
-use crate::engine::{MAX_POINTS, MAX_SAMPLES};
+use crate::engine::{MAX_POINTS, MAX_SAMPLES, stored_points};
 use crate::io::LoadError;
-use crate::rule::{RuleBase, parse_rule};
+use crate::rule::{RuleBase, is_valid_name, parse_rule};
 use crate::term::Term;
 use crate::{EngineSpec, InputVariable, OutputVariable, SpecError};
 
@@ -88,9 +88,22 @@ impl Source<'_> {
         terms: usize,
     ) -> Result<(), LoadError> {
         let min = Sampling::min_points(sampling.placement);
-        let max = MAX_POINTS.min(MAX_SAMPLES / terms.max(1));
+        // Tables are stored in whole blocks: the most points whose blocks fit the budget.
+        let max = MAX_POINTS.min(MAX_SAMPLES / terms.max(1) / stored_points(1) * stored_points(1));
         if (min..=max).contains(&sampling.points) {
             return Ok(());
+        }
+        if max < min {
+            // Too many terms for any grid.
+            return Err(LoadError::Spec {
+                at: self.variable(variable, "terms"),
+                error: SpecError::TooLarge {
+                    variable: variable.to_string(),
+                    points: sampling.points,
+                    terms,
+                    max: MAX_SAMPLES,
+                },
+            });
         }
         Err(LoadError::Spec {
             at: self.variable(variable, "sampling"),
@@ -121,6 +134,24 @@ impl Source<'_> {
         let inputs = file.inputs.0.iter().map(|(n, v)| ("inputs", n, &v.terms));
         let outputs = file.outputs.0.iter().map(|(n, v)| ("outputs", n, &v.terms));
         for (section, variable, terms) in inputs.chain(outputs) {
+            // Names rule text cannot hold, at the name (compiling would reject them too,
+            // but without a place in the file).
+            let invalid = |kind: std::string::String, name: &str, path: &[Seg]| LoadError::Spec {
+                at: self.find(&[path]),
+                error: SpecError::Name {
+                    kind,
+                    name: name.to_string(),
+                },
+            };
+            if !is_valid_name(variable) {
+                let path = [field(section), key(variable)];
+                return Err(invalid("variable".to_string(), variable, &path));
+            }
+            if let Some((term, _)) = terms.0.iter().find(|(t, _)| !is_valid_name(t)) {
+                let path = [field(section), key(variable), field("terms"), key(term)];
+                let kind = std::format!("term of `{variable}`");
+                return Err(invalid(kind, term, &path));
+            }
             let mut seen = HashMap::new();
             for (term, _) in &terms.0 {
                 if seen.insert(term.as_str(), ()).is_some() {

@@ -27,7 +27,6 @@ pub(super) struct Token {
 }
 
 pub(super) struct Lexer<'a> {
-    pub(super) src: &'a str,
     chars: core::iter::Peekable<core::str::CharIndices<'a>>,
     pos: Pos,
 }
@@ -35,7 +34,6 @@ pub(super) struct Lexer<'a> {
 impl<'a> Lexer<'a> {
     pub(super) fn new(src: &'a str) -> Self {
         Lexer {
-            src,
             chars: src.char_indices().peekable(),
             pos: Pos { line: 1, col: 1 },
         }

@@ -2,9 +2,14 @@
 //! key and sequence element, by path (`inputs["e"].terms["NB"]`).
 //!
 //! Only used to point errors at the file, so it runs only when loading fails. It is a
-//! tolerant scanner, not a validator: on text it does not understand it stops and keeps what
-//! it has found.
+//! tolerant scanner, not a validator: on text it does not understand it stops where it is.
+//!
+//! Each question walks the text again, token by token, keeping only the path to where it
+//! is and what answers the question: memory is bounded by the nesting, not the file size. (It
+//! used to keep every token and every entry with a copy of its path, 1.8 GB for the error in
+//! a 10 MB file; issue 14, D3.)
 
+use core::ops::ControlFlow;
 use std::string::{String, ToString};
 use std::vec::Vec;
 
@@ -25,7 +30,6 @@ pub(crate) enum Seg {
 /// Something found at a path.
 #[derive(Debug, Clone)]
 pub(crate) struct Entry {
-    pub(crate) path: Vec<Seg>,
     /// The field name, key or element start.
     pub(crate) key: Pos,
     /// Where the value starts.
@@ -39,34 +43,73 @@ pub(crate) struct Entry {
 /// Deepest nesting the scanner follows (`ron` itself stops at 128).
 const MAX_DEPTH: usize = 256;
 
-/// Deepest path the locator records an entry for (real paths are at most 6 deep:
+/// Deepest path the locator reports an entry for (real paths are at most 6 deep:
 /// `outputs["u"].terms["NB"].points[3]`).
 const RECORD_DEPTH: usize = 12;
 
-/// Every field, key and element of a RON source with its position.
+/// A RON source to answer questions about.
 #[derive(Debug)]
 pub(crate) struct Locator<'a> {
     src: &'a str,
-    entries: Vec<Entry>,
 }
 
-struct Scanner {
-    tokens: Vec<Token>,
-    at: usize,
-    entries: Vec<Entry>,
+/// A walk over the entries of a source: `visit` sees each entry when its value has been
+/// scanned, with its path and its index in file (pre-)order, and may stop the walk.
+struct Scanner<'a, F> {
+    lexer: Lexer<'a>,
+    /// The current token and the one after it.
+    current: Option<Token>,
+    next: Option<Token>,
+    /// End of the token before `current`.
+    last_end: Pos,
+    /// Entries started so far (the next one's pre-order index).
+    started: usize,
+    visit: F,
 }
 
-impl Scanner {
+/// Why a walk ended early.
+enum Stop {
+    /// The text stopped making sense.
+    Junk,
+    /// The visitor has its answer.
+    Done,
+}
+
+impl<'a, F: FnMut(&[Seg], usize, &Entry) -> ControlFlow<()>> Scanner<'a, F> {
+    fn new(src: &'a str, visit: F) -> Self {
+        let mut lexer = Lexer::new(src);
+        let current = lexer.next_token();
+        let next = lexer.next_token();
+        Scanner {
+            lexer,
+            current,
+            next,
+            last_end: Pos { line: 1, col: 1 },
+            started: 0,
+            visit,
+        }
+    }
+
     fn peek(&self) -> Option<&Tok> {
-        self.tokens.get(self.at).map(|t| &t.tok)
+        self.current.as_ref().map(|t| &t.tok)
     }
 
     fn peek2(&self) -> Option<&Tok> {
-        self.tokens.get(self.at + 1).map(|t| &t.tok)
+        self.next.as_ref().map(|t| &t.tok)
+    }
+
+    fn advance(&mut self) {
+        if let Some(t) = &self.current {
+            self.last_end = t.end;
+        }
+        self.current = self.next.take();
+        if self.current.is_some() {
+            self.next = self.lexer.next_token();
+        }
     }
 
     fn pos(&self) -> Pos {
-        self.tokens.get(self.at).map_or(
+        self.current.as_ref().map_or(
             Pos {
                 line: usize::MAX,
                 col: 0,
@@ -75,106 +118,98 @@ impl Scanner {
         )
     }
 
-    fn last_end(&self) -> Pos {
-        self.at
-            .checked_sub(1)
-            .and_then(|i| self.tokens.get(i))
-            .map_or(Pos { line: 1, col: 1 }, |t| t.end)
-    }
-
     fn eat(&mut self, c: char) -> bool {
         if self.peek() == Some(&Tok::Punct(c)) {
-            self.at += 1;
+            self.advance();
             true
         } else {
             false
         }
     }
 
-    /// Scans one value; false when the text stops making sense.
-    fn value(&mut self, path: &mut Vec<Seg>, depth: usize) -> Option<Option<(usize, usize)>> {
+    /// Scans one value, with the raw range of a plain string.
+    fn value(&mut self, path: &mut Vec<Seg>, depth: usize) -> Result<Option<(usize, usize)>, Stop> {
         if depth > MAX_DEPTH {
-            return None;
+            return Err(Stop::Junk);
         }
-        match self.peek()?.clone() {
+        match self.peek().ok_or(Stop::Junk)? {
             Tok::Ident(_) => {
-                self.at += 1;
+                self.advance();
                 if self.eat('(') {
                     self.body(path, ')', depth + 1)?;
                 }
-                Some(None)
+                Ok(None)
             }
             Tok::Punct('(') => {
-                self.at += 1;
+                self.advance();
                 self.body(path, ')', depth + 1)?;
-                Some(None)
+                Ok(None)
             }
             Tok::Punct('[') => {
-                self.at += 1;
+                self.advance();
                 self.body(path, ']', depth + 1)?;
-                Some(None)
+                Ok(None)
             }
             Tok::Punct('{') => {
-                self.at += 1;
+                self.advance();
                 self.map(path, depth + 1)?;
-                Some(None)
+                Ok(None)
             }
-            Tok::Str(_, raw) => {
-                self.at += 1;
-                Some(raw)
+            &Tok::Str(_, raw) => {
+                self.advance();
+                Ok(raw)
             }
             Tok::Other => {
-                self.at += 1;
-                Some(None)
+                self.advance();
+                Ok(None)
             }
-            Tok::Punct(_) => None,
+            Tok::Punct(_) => Err(Stop::Junk),
         }
     }
 
-    fn record(&mut self, path: &mut Vec<Seg>, seg: Seg, key: Pos, depth: usize) -> Option<()> {
+    fn record(&mut self, path: &mut Vec<Seg>, seg: Seg, key: Pos, depth: usize) -> Result<(), Stop> {
         path.push(seg);
         let value = self.pos();
+        let order = self.started;
+        self.started += 1;
+        let result = self.value(path, depth);
         // Every path an error can name is at most 6 segments deep; deeper elements (a hostile
-        // file's nesting) are walked but not recorded, so memory stays linear in the file
-        // instead of its size times its depth.
-        let index = (path.len() <= RECORD_DEPTH).then(|| {
-            self.entries.push(Entry {
-                path: path.clone(),
+        // file's nesting) are walked but not reported. An entry the text breaks off in is
+        // reported up to where the text stopped making sense.
+        if path.len() <= RECORD_DEPTH && !matches!(result, Err(Stop::Done)) {
+            let entry = Entry {
                 key,
                 value,
-                end: value,
-                raw: None,
-            });
-            self.entries.len() - 1
-        });
-        let result = self.value(path, depth);
-        let end = self.last_end();
-        if let Some(e) = index.and_then(|i| self.entries.get_mut(i)) {
-            e.end = end;
-            e.raw = result.flatten();
+                end: self.last_end,
+                raw: result.as_ref().ok().copied().flatten(),
+            };
+            if (self.visit)(path, order, &entry).is_break() {
+                return Err(Stop::Done);
+            }
         }
         path.pop();
         result.map(|_| ())
     }
 
     /// Struct fields or tuple/sequence elements, up to `close`.
-    fn body(&mut self, path: &mut Vec<Seg>, close: char, depth: usize) -> Option<()> {
+    fn body(&mut self, path: &mut Vec<Seg>, close: char, depth: usize) -> Result<(), Stop> {
         let is_struct = close == ')'
             && matches!(self.peek(), Some(Tok::Ident(_)))
             && self.peek2() == Some(&Tok::Punct(':'));
         let mut index = 0;
         loop {
             if self.eat(close) {
-                return Some(());
+                return Ok(());
             }
             let key = self.pos();
             if is_struct {
-                let Some(Tok::Ident(name)) = self.peek().cloned() else {
-                    return None;
+                let Some(Tok::Ident(name)) = self.peek() else {
+                    return Err(Stop::Junk);
                 };
-                self.at += 1;
+                let name = name.clone();
+                self.advance();
                 if !self.eat(':') {
-                    return None;
+                    return Err(Stop::Junk);
                 }
                 self.record(path, Seg::Field(name), key, depth)?;
             } else {
@@ -182,66 +217,75 @@ impl Scanner {
                 index += 1;
             }
             if !self.eat(',') {
-                return self.eat(close).then_some(());
+                return if self.eat(close) { Ok(()) } else { Err(Stop::Junk) };
             }
         }
     }
 
-    fn map(&mut self, path: &mut Vec<Seg>, depth: usize) -> Option<()> {
+    fn map(&mut self, path: &mut Vec<Seg>, depth: usize) -> Result<(), Stop> {
         loop {
             if self.eat('}') {
-                return Some(());
+                return Ok(());
             }
             let key = self.pos();
-            let name = match self.peek()?.clone() {
-                Tok::Str(s, _) | Tok::Ident(s) => s,
-                _ => return None,
+            let name = match self.peek().ok_or(Stop::Junk)? {
+                Tok::Str(s, _) | Tok::Ident(s) => s.clone(),
+                _ => return Err(Stop::Junk),
             };
-            self.at += 1;
+            self.advance();
             if !self.eat(':') {
-                return None;
+                return Err(Stop::Junk);
             }
             self.record(path, Seg::Key(name), key, depth)?;
             if !self.eat(',') {
-                return self.eat('}').then_some(());
+                return if self.eat('}') { Ok(()) } else { Err(Stop::Junk) };
             }
         }
     }
 }
 
 impl<'a> Locator<'a> {
-    /// Scans `src` (which need not be valid RON).
+    /// A locator for `src` (which need not be valid RON). Scanning happens per question.
     pub(crate) fn new(src: &'a str) -> Self {
-        let mut lexer = Lexer::new(src);
-        let mut tokens = Vec::new();
-        while let Some(t) = lexer.next_token() {
-            tokens.push(t);
-        }
-        let mut s = Scanner {
-            tokens,
-            at: 0,
-            entries: Vec::new(),
-        };
+        Locator { src }
+    }
+
+    /// Walks every entry in the order its value ends, until `visit` breaks.
+    fn walk(&self, visit: impl FnMut(&[Seg], usize, &Entry) -> ControlFlow<()>) {
+        let mut s = Scanner::new(self.src, visit);
         let mut path = Vec::new();
         let _ = s.value(&mut path, 0);
-        Locator {
-            src: lexer.src,
-            entries: s.entries,
-        }
     }
 
     /// Every entry at exactly `path`, in file order.
-    pub(crate) fn all(&self, path: &[Seg]) -> Vec<&Entry> {
-        self.entries.iter().filter(|e| e.path == path).collect()
+    pub(crate) fn all(&self, path: &[Seg]) -> Vec<Entry> {
+        // Entries at one path cannot nest, so the order their values end is file order.
+        let mut found = Vec::new();
+        self.walk(|p, _, e| {
+            if p == path {
+                found.push(e.clone());
+            }
+            ControlFlow::Continue(())
+        });
+        found
     }
 
     /// The first entry at `path`.
-    pub(crate) fn find(&self, path: &[Seg]) -> Option<&Entry> {
-        self.entries.iter().find(|e| e.path == path)
+    pub(crate) fn find(&self, path: &[Seg]) -> Option<Entry> {
+        let mut found = None;
+        self.walk(|p, _, e| {
+            if p == path {
+                found = Some(e.clone());
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        });
+        found
     }
 
     /// The first entry found along `paths`, longest first, trying each in turn.
-    pub(crate) fn find_any(&self, paths: &[&[Seg]]) -> Option<&Entry> {
+    pub(crate) fn find_any(&self, paths: &[&[Seg]]) -> Option<Entry> {
         paths.iter().find_map(|p| self.find(p))
     }
 
@@ -290,18 +334,20 @@ impl<'a> Locator<'a> {
     /// entry that starts or ends exactly at `pos` does not count: for an error on a field
     /// name or at a closing parenthesis, the context is the struct around it.
     pub(crate) fn context(&self, pos: Pos, strict: bool) -> String {
-        self.entries
-            .iter()
-            .filter(|e| {
-                if strict {
-                    e.key < pos && pos < e.end
-                } else {
-                    e.key <= pos && pos <= e.end
-                }
-            })
-            .max_by_key(|e| e.path.len())
-            .map(|e| display_path(&e.path))
-            .unwrap_or_default()
+        // The deepest, and of those the last in file order, as a search of every entry would.
+        let mut best: Option<(usize, usize, Vec<Seg>)> = None;
+        self.walk(|p, order, e| {
+            let inside = if strict {
+                e.key < pos && pos < e.end
+            } else {
+                e.key <= pos && pos <= e.end
+            };
+            if inside && best.as_ref().is_none_or(|b| (p.len(), order) > (b.0, b.1)) {
+                best = Some((p.len(), order, p.to_vec()));
+            }
+            ControlFlow::Continue(())
+        });
+        best.map(|(_, _, p)| display_path(&p)).unwrap_or_default()
     }
 }
 
@@ -376,8 +422,8 @@ Engine(
         let r = l.find(&[field("rules"), Seg::Index(0)]).unwrap();
         assert_eq!(r.value, Pos { line: 7, col: 13 });
         // Column 1 of the text is just past the quote; column 22 is after the escape.
-        assert_eq!(l.in_string(r, 1), Pos { line: 7, col: 14 });
-        assert_eq!(l.in_string(r, 22), Pos { line: 7, col: 36 });
+        assert_eq!(l.in_string(&r, 1), Pos { line: 7, col: 14 });
+        assert_eq!(l.in_string(&r, 22), Pos { line: 7, col: 36 });
         assert!(l.find(&[field("rules"), Seg::Index(1)]).is_some());
         assert_eq!(l.context(sd.value, false), r#"inputs["e"].terms["N"].sd"#);
         assert_eq!(l.context(sd.key, true), r#"inputs["e"].terms["N"]"#);
@@ -398,8 +444,17 @@ Engine(
         ] {
             let _ = Locator::new(src).context(Pos { line: 1, col: 1 }, false);
         }
+        let entries = |l: &Locator<'_>| {
+            let (mut n, mut deepest) = (0, 0);
+            l.walk(|p, _, _| {
+                n += 1;
+                deepest = deepest.max(p.len());
+                ControlFlow::Continue(())
+            });
+            (n, deepest)
+        };
         let deep = "[".repeat(10_000);
-        assert!(Locator::new(&deep).entries.len() <= MAX_DEPTH + 1);
+        assert!(entries(&Locator::new(&deep)).0 <= MAX_DEPTH + 1);
         // Deep nesting with many elements: entries only for the shallow levels.
         let wide = alloc::format!(
             "{}{}{}",
@@ -407,8 +462,8 @@ Engine(
             "0,".repeat(20_000),
             "]".repeat(200)
         );
-        let l = Locator::new(&wide);
-        assert!(l.entries.len() <= RECORD_DEPTH, "{}", l.entries.len());
-        assert!(l.entries.iter().all(|e| e.path.len() <= RECORD_DEPTH));
+        let (n, deepest) = entries(&Locator::new(&wide));
+        assert!(n <= RECORD_DEPTH, "{n}");
+        assert!(deepest <= RECORD_DEPTH);
     }
 }

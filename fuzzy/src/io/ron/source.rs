@@ -61,7 +61,7 @@ impl<'a> Source<'a> {
     pub(super) fn rule(&self, index: usize, column: usize) -> Location {
         let path = [field("rules"), Seg::Index(index)];
         match self.locator().find(&path) {
-            Some(e) => self.at(self.locator().in_string(e, column.max(1))),
+            Some(e) => self.at(self.locator().in_string(&e, column.max(1))),
             None => self.find(&[&[field("rules")]]),
         }
     }
@@ -74,7 +74,7 @@ impl<'a> Source<'a> {
             None => self.variable(variable, "terms"),
         }
     }
-    pub(super) fn duplicate(&self, places: &[&Entry], kind: String, name: &str) -> LoadError {
+    pub(super) fn duplicate(&self, places: &[Entry], kind: String, name: &str) -> LoadError {
         let at = |i: usize| {
             places
                 .get(i)

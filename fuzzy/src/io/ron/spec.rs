@@ -1,7 +1,7 @@
 //! Spec errors placed in the RON text: a [`SpecError`] from compiling what was read, turned
 //! into a [`LoadError`] at the field, variable, term or rule at fault.
 
-use super::locate::field;
+use super::locate::{field, key};
 use super::source::Source;
 use crate::io::LoadError;
 use crate::{RuleError, SpecError};
@@ -31,7 +31,15 @@ impl Source<'_> {
             SpecError::Universe { variable, .. } => self.variable(variable, "range"),
             SpecError::NoTerms { variable } => self.variable(variable, "terms"),
             SpecError::Sampling { variable, .. } => self.variable(variable, "sampling"),
-            SpecError::Fallback { variable, .. } => self.variable(variable, "fallback"),
+            SpecError::Fallback { variable, .. } | SpecError::FallbackOutside { variable, .. } => {
+                self.variable(variable, "fallback")
+            }
+            // The output whose tables cross the engine-wide limit.
+            SpecError::TooLarge { variable, .. } => self.variable(variable, "sampling"),
+            SpecError::Name { kind, name } if kind == "variable" => self.find(&[
+                &[field("inputs"), key(name)],
+                &[field("outputs"), key(name)],
+            ]),
             SpecError::Empty { kind } => {
                 let f = if *kind == "input" {
                     "inputs"
