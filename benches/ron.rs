@@ -5,6 +5,9 @@
 //! Before the benchmarks it prints the memory a load takes, measured by a counting global
 //! allocator: the peak while loading and what the engine keeps.
 //!
+//! `ron/load_names/{terms,inputs}_{16,32,64}k`: a file of n terms (or n inputs) and n rules
+//! that each name the last one (issue 14, D2: name resolution must not be quadratic).
+//!
 //! ```text
 //! cargo bench --bench ron
 //! ```
@@ -133,6 +136,64 @@ fn report_memory(src: &str) {
     }
 }
 
+/// Issue 14, D2: `n` terms on one input (or `n` inputs of one term) and `n` rules that each
+/// name the last one. Name resolution by linear search made loading quadratic: 64k terms
+/// took 68 s, 64k inputs 103 s.
+fn many_names(n: usize, inputs: bool) -> String {
+    let mut s = String::from("Engine(\n    inputs: {\n");
+    if inputs {
+        for k in 0..n {
+            let _ = writeln!(
+                s,
+                "        \"x{k}\": (range: (min: 0.0, max: 1.0), terms: {{ \"T\": Ramp(start: 0.0, end: 1.0) }}),"
+            );
+        }
+    } else {
+        s.push_str("        \"x\": (range: (min: 0.0, max: 1.0), terms: {\n");
+        for k in 0..n {
+            let _ = writeln!(s, "            \"T{k}\": Ramp(start: 0.0, end: 1.0),");
+        }
+        s.push_str("        }),\n");
+    }
+    s.push_str("    },\n    outputs: { \"y\": (range: (min: 0.0, max: 1.0), terms: { \"HIGH\": Ramp(start: 0.0, end: 1.0) }) },\n    rules: [\n");
+    let last = n - 1;
+    for _ in 0..n {
+        if inputs {
+            let _ = writeln!(s, "        \"if x{last} is T then y is HIGH\",");
+        } else {
+            let _ = writeln!(s, "        \"if x is T{last} then y is HIGH\",");
+        }
+    }
+    s.push_str("    ],\n)\n");
+    s
+}
+
+/// `ron/load_names/{terms,inputs}_{16k,32k,64k}`: loading is linear in names × rules.
+fn bench_names(c: &mut Criterion) {
+    let mut group = c.benchmark_group("ron/load_names");
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(5));
+    for inputs in [false, true] {
+        for n in [16_384, 32_768, 65_536] {
+            let src = many_names(n, inputs);
+            let id = format!("{}_{}k", if inputs { "inputs" } else { "terms" }, n / 1024);
+            let start = std::time::Instant::now();
+            let loaded = Engine::from_ron_str(&src).map(|e| e.rules().len());
+            println!(
+                "ron/load_names/{id}: file {} bytes, one load took {:?}: {loaded:?}",
+                src.len(),
+                start.elapsed()
+            );
+            group.bench_function(&id, |b| {
+                b.iter(|| Engine::from_ron_str(black_box(&src)).map(|e| e.rules().len()))
+            });
+        }
+    }
+    group.finish();
+}
+
 fn bench(c: &mut Criterion) {
     let src = rule_base();
     report_memory(&src);
@@ -152,5 +213,5 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench);
+criterion_group!(benches, bench, bench_names);
 criterion_main!(benches);
