@@ -94,14 +94,22 @@ fn a_fallback_outside_the_universe_is_rejected_naming_the_output() {
     };
     let build = |v: f64| {
         Engine::builder()
-            .input(InputVariable::new("x", 0.0, 1.0).term("HIGH", Triangle::new(0.0, 1.0, 1.0).unwrap()))
+            .input(
+                InputVariable::new("x", 0.0, 1.0)
+                    .term("HIGH", Triangle::new(0.0, 1.0, 1.0).unwrap()),
+            )
             .output(output(v))
             .rule("if x is HIGH then y is HIGH")
             .build()
     };
     for v in [1e300, -1e-9, 1.0 + f64::EPSILON] {
         let e = build(v).unwrap_err();
-        let fuzzy::Error::Spec(SpecError::FallbackOutside { variable, value, min, max }) = &e
+        let fuzzy::Error::Spec(SpecError::FallbackOutside {
+            variable,
+            value,
+            min,
+            max,
+        }) = &e
         else {
             panic!("{v}: {e:?}");
         };
@@ -117,7 +125,13 @@ fn a_fallback_outside_the_universe_is_rejected_naming_the_output() {
     );
     let e = Engine::from_ron_str(&file).unwrap_err();
     assert!(
-        matches!(&e, LoadError::Spec { error: SpecError::FallbackOutside { .. }, .. }),
+        matches!(
+            &e,
+            LoadError::Spec {
+                error: SpecError::FallbackOutside { .. },
+                ..
+            }
+        ),
         "{e:?}"
     );
     assert!(e.to_string().starts_with("5:9:"), "{e}");
@@ -136,11 +150,20 @@ fn invalid_names_are_located_at_the_name() {
         (FILE.replace("{ \"y\":", "{ \"and\":"), "4:16:"),
         (FILE.replace("{ \"y\":", "{ \"\":"), "4:16:"),
         (FILE.replacen("\"HIGH\": Ramp", "\"a b\": Ramp", 1), "3:59:"),
-        (FILE.replacen("\"HIGH\": Ramp", "\"then\": Ramp", 2), "3:59:"),
+        (
+            FILE.replacen("\"HIGH\": Ramp", "\"then\": Ramp", 2),
+            "3:59:",
+        ),
     ] {
         let (message, e) = located(&bad);
         assert!(
-            matches!(&e, LoadError::Spec { error: SpecError::Name { .. }, .. }),
+            matches!(
+                &e,
+                LoadError::Spec {
+                    error: SpecError::Name { .. },
+                    ..
+                }
+            ),
             "{e:?}"
         );
         assert!(message.starts_with(line_col), "{message}\n{bad}");

@@ -50,7 +50,10 @@ const VARIABLES: &str = r#"inputs: { "x": (range: (min: 0.0, max: 1.0), terms: {
 #[test]
 fn a_long_sequence_with_an_error_stays_within_the_bound() {
     // The issue's file at a tenth of its size: 1 MB of `1,` in a sequence of strings.
-    let src = format!("Engine(name: \"x\", rules: [{}1], oops: 1)", "1,".repeat(500_000));
+    let src = format!(
+        "Engine(name: \"x\", rules: [{}1], oops: 1)",
+        "1,".repeat(500_000)
+    );
     let e = check("rules of numbers", &src).unwrap_err();
     assert!(matches!(e, LoadError::Syntax { .. }), "{e:?}");
     assert!(e.to_string().starts_with("1:"), "{e}");

@@ -294,6 +294,9 @@ mod tests {
         let half = terms / 2;
         assert!(table_budget([("a", 2, half), ("b", 2, half)]).is_ok());
         let e = table_budget([("a", 2, half), ("b", 2, half), ("c", 2, 1)]).unwrap_err();
-        assert!(matches!(&e, SpecError::TooLarge { variable, .. } if variable == "c"), "{e:?}");
+        assert!(
+            matches!(&e, SpecError::TooLarge { variable, .. } if variable == "c"),
+            "{e:?}"
+        );
     }
 }

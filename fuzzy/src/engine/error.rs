@@ -81,7 +81,9 @@ pub enum SpecError {
         value: f64,
     },
     /// A fallback value outside the output's universe (results always lie in the universe).
-    #[error("output `{variable}`: fallback value {value:?} is outside its universe [{min:?}, {max:?}]")]
+    #[error(
+        "output `{variable}`: fallback value {value:?} is outside its universe [{min:?}, {max:?}]"
+    )]
     FallbackOutside {
         /// The output variable.
         variable: String,

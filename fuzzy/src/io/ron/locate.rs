@@ -167,7 +167,13 @@ impl<'a, F: FnMut(&[Seg], usize, &Entry) -> ControlFlow<()>> Scanner<'a, F> {
         }
     }
 
-    fn record(&mut self, path: &mut Vec<Seg>, seg: Seg, key: Pos, depth: usize) -> Result<(), Stop> {
+    fn record(
+        &mut self,
+        path: &mut Vec<Seg>,
+        seg: Seg,
+        key: Pos,
+        depth: usize,
+    ) -> Result<(), Stop> {
         path.push(seg);
         let value = self.pos();
         let order = self.started;
@@ -217,7 +223,11 @@ impl<'a, F: FnMut(&[Seg], usize, &Entry) -> ControlFlow<()>> Scanner<'a, F> {
                 index += 1;
             }
             if !self.eat(',') {
-                return if self.eat(close) { Ok(()) } else { Err(Stop::Junk) };
+                return if self.eat(close) {
+                    Ok(())
+                } else {
+                    Err(Stop::Junk)
+                };
             }
         }
     }
@@ -238,7 +248,11 @@ impl<'a, F: FnMut(&[Seg], usize, &Entry) -> ControlFlow<()>> Scanner<'a, F> {
             }
             self.record(path, Seg::Key(name), key, depth)?;
             if !self.eat(',') {
-                return if self.eat('}') { Ok(()) } else { Err(Stop::Junk) };
+                return if self.eat('}') {
+                    Ok(())
+                } else {
+                    Err(Stop::Junk)
+                };
             }
         }
     }
