@@ -225,7 +225,11 @@ fn output(i: usize) -> impl Strategy<Value = OutputVariable> {
                 aggregation,
                 defuzzifier,
                 sampling,
-                fallback,
+                // A fallback value lies in the universe (outside it is a build error).
+                fallback: match fallback {
+                    Fallback::Value(v) => Fallback::Value(range.clamp(v)),
+                    other => other,
+                },
                 terms,
             },
         )
