@@ -1,6 +1,10 @@
 //! Regression tests for the engine and loader defects of issue 14 (D1, D5, I1, I2, I3),
 //! each of which failed before its fix.
 
+// Helpers unwrap engines they build valid: a failure there is a bug in the test, and
+// clippy's allow-unwrap-in-tests does not reach helper functions.
+#![allow(clippy::unwrap_used)]
+
 use fuzzy::term::Triangle;
 use fuzzy::{Engine, EvalError, Fallback, InputVariable, LoadError, OutputVariable, SpecError};
 
