@@ -1,9 +1,9 @@
-//! Both controllers on Simulation 2 over 20 seeds and both noise readings; Table 4 (digest §8.2).
+//! Both controllers on Simulation 2 over 20 seeds and both noise readings; Table 4 (docs/PAPER.md §8.2).
 
 // Helpers outside #[test] fns may unwrap too: a failure is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use quadrotor::scenario::{Table4, Verdict, table4};
+use quadrotor::study::{FINAL_DISTANCE_MAX_A, FINAL_DISTANCE_MAX_B, Table4, Verdict, table4};
 use quadrotor::{NoiseReading, Scenario};
 
 const SEEDS: u64 = 20;
@@ -47,7 +47,10 @@ fn print(t: &Table4) {
 
 #[test]
 fn both_reach_the_goal_and_table_4_is_produced_for_both_readings() {
-    for (reading, tol) in [(NoiseReading::A, 0.20), (NoiseReading::B, 0.02)] {
+    for (reading, tol) in [
+        (NoiseReading::A, FINAL_DISTANCE_MAX_A),
+        (NoiseReading::B, FINAL_DISTANCE_MAX_B),
+    ] {
         let t = table4(&Scenario::simulation2(reading), SEEDS).unwrap();
         print(&t);
         assert_eq!(t.rows.len(), 6);
@@ -72,7 +75,7 @@ fn both_reach_the_goal_and_table_4_is_produced_for_both_readings() {
                 "{r:?}"
             );
         }
-        // The one Table-4 claim the digest expects to reproduce robustly (§8.2, prototype
+        // The one Table-4 claim docs/PAPER.md expects to reproduce robustly (§8.2, prototype
         // −53 % / −41 %): the fuzzy yaw mean and std are below the PD's. The other rows are
         // recorded (printed above) and judged in the report, not asserted.
         for r in &t.rows[4..6] {

@@ -87,6 +87,9 @@ impl Source<'_> {
         sampling: Sampling,
         terms: usize,
     ) -> Result<(), LoadError> {
+        if sampling.is_exact() {
+            return Ok(());
+        }
         let min = Sampling::min_points(sampling.placement);
         // Tables are stored in whole blocks: the most points whose blocks fit the budget.
         let max = MAX_POINTS.min(MAX_SAMPLES / terms.max(1) / stored_points(1) * stored_points(1));
