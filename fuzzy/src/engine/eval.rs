@@ -32,7 +32,7 @@ pub struct Scratch {
     /// Probe inputs and outputs of `Engine::jacobian_into`.
     pub(super) probe: Vec<f64>,
     /// [`Engine::identity`] of the engine the buffers were last used with (0: none).
-    owner: usize,
+    owner: u64,
 }
 
 impl Scratch {
