@@ -109,7 +109,9 @@ pub use engine::{Engine, EngineBuilder, EngineSpec, EvalError, Scratch, SpecErro
 pub use error::Error;
 pub use explain::{Explanation, OutputExplanation, RuleFiring, TermDegree};
 #[cfg(feature = "std")]
-pub use io::{LoadError, Location, Within};
+pub use io::{
+    FileFormat, FllOptions, FuzzyliteVersion, LoadError, Location, UnlockedInputs, Within,
+};
 pub use rule::RuleError;
 pub use suggest::{Names, Suggestion};
 pub use surface::{MAX_SURFACE_POINTS, Surface, SurfaceAxes, SurfaceError};

@@ -47,6 +47,14 @@ pub enum SpecError {
         /// Maximum allowed.
         max: usize,
     },
+    /// An output with exact sampling that exact integration does not cover.
+    #[error("output `{variable}`: exact sampling does not support {what}")]
+    Exact {
+        /// The output variable.
+        variable: String,
+        /// The combination at fault.
+        what: String,
+    },
     /// A name that rule text cannot hold.
     #[error(
         "{kind} name `{name}` must be letters, digits and `_`, not start with a digit, and not be a rule keyword"
@@ -79,6 +87,20 @@ pub enum SpecError {
         variable: String,
         /// The value given.
         value: f64,
+    },
+    /// A fallback value outside the output's universe (results always lie in the universe).
+    #[error(
+        "output `{variable}`: fallback value {value:?} is outside its universe [{min:?}, {max:?}]"
+    )]
+    FallbackOutside {
+        /// The output variable.
+        variable: String,
+        /// The value given.
+        value: f64,
+        /// Universe lower bound.
+        min: f64,
+        /// Universe upper bound.
+        max: f64,
     },
     /// The engine has no input or no output variable.
     #[error("an engine needs at least one {kind} variable")]

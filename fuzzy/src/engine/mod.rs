@@ -15,6 +15,7 @@
 //! are exact; rounding of a product is monotone), so the work per sample is per output term,
 //! not per rule. Other operator sets take the general per-consequent path.
 
+mod batch;
 mod build;
 mod error;
 mod eval;
@@ -24,6 +25,7 @@ use alloc::string::String;
 use alloc::sync::Arc;
 use alloc::vec::Vec;
 use core::ops::Range;
+use core::sync::atomic::Ordering;
 
 use crate::Error;
 use crate::defuzz::{DefuzzifierKind, Grid};
@@ -33,7 +35,7 @@ use crate::term::Shape;
 use crate::variable::{Fallback, InputVariable, OutOfRange, OutputVariable, Universe};
 
 #[cfg(feature = "std")]
-pub(crate) use build::{MAX_POINTS, MAX_SAMPLES};
+pub(crate) use build::{MAX_POINTS, MAX_SAMPLES, stored_points};
 pub use error::{EvalError, SpecError};
 pub use eval::Scratch;
 
@@ -99,6 +101,43 @@ pub struct Engine {
     /// aggregated set in `Scratch`).
     total_points: usize,
     activations: usize,
+    /// Tells this engine apart from every other for [`Scratch`]'s held outputs.
+    id: EngineId,
+}
+
+/// A number no other engine value of this process has had: drawn from a global counter when
+/// an engine is built, and again when it is cloned (a clone holds its own outputs).
+///
+/// It replaces the heap address of the compiled outputs, which a later engine could reuse
+/// once the first was dropped, and then inherit its held values (issue 14, D1). A 64-bit
+/// counter does not wrap in practice: at 10⁹ engines a second, 584 years.
+#[derive(Debug, PartialEq, Eq)]
+pub(crate) struct EngineId(u64);
+
+#[cfg(target_has_atomic = "64")]
+static NEXT_ID: core::sync::atomic::AtomicU64 = core::sync::atomic::AtomicU64::new(1);
+// Targets without 64-bit atomics (thumbv7em, the Cortex-M4F of the embedded work): a
+// pointer-wide counter, which wraps only after 2³² engines have been built.
+#[cfg(not(target_has_atomic = "64"))]
+static NEXT_ID: core::sync::atomic::AtomicUsize = core::sync::atomic::AtomicUsize::new(1);
+
+impl EngineId {
+    /// A fresh id, never 0 (0 is a [`Scratch`] that has served no engine).
+    pub(crate) fn fresh() -> Self {
+        // Relaxed: only uniqueness matters, and `fetch_add` gives it in any ordering.
+        #[allow(clippy::cast_lossless, clippy::unnecessary_cast)] // u64 → u64 on most targets
+        EngineId(NEXT_ID.fetch_add(1, Ordering::Relaxed) as u64)
+    }
+
+    pub(crate) fn get(&self) -> u64 {
+        self.0
+    }
+}
+
+impl Clone for EngineId {
+    fn clone(&self) -> Self {
+        EngineId::fresh()
+    }
 }
 
 // The concurrency guarantee, checked by the compiler rather than by a test that cannot fail.
@@ -142,6 +181,8 @@ struct CompiledOutput {
     defuzzifier: DefuzzifierKind,
     fallback: Fallback,
     fold: Fold,
+    /// The output's terms as closed-form pieces, for [`Sampling::exact`](crate::defuzz::Sampling::exact).
+    exact: Option<crate::defuzz::ExactOutput>,
 }
 
 /// How an output aggregates its activated terms.
@@ -257,10 +298,20 @@ impl Engine {
             .is_some_and(|o| o.fold != Fold::General)
     }
 
-    /// The sampling grid of output `index`.
+    /// The sampling grid of output `index` (`None` for an output with
+    /// [`Sampling::exact`](crate::defuzz::Sampling::exact), which has none).
     #[must_use]
     pub fn grid(&self, index: usize) -> Option<&Grid> {
-        self.outputs.get(index).map(|o| &o.grid)
+        self.outputs
+            .get(index)
+            .filter(|o| o.exact.is_none())
+            .map(|o| &o.grid)
+    }
+
+    /// Whether output `index` is integrated exactly (no grid).
+    #[must_use]
+    pub fn is_exact(&self, index: usize) -> bool {
+        self.outputs.get(index).is_some_and(|o| o.exact.is_some())
     }
 
     /// The same engine with rule folding switched off: every output takes the general
@@ -277,10 +328,10 @@ impl Engine {
         self
     }
 
-    /// An identity for this engine value while it lives: the address of its compiled outputs
-    /// (a heap allocation, so it survives moves; a clone gets its own). Never 0.
-    pub(super) fn identity(&self) -> usize {
-        self.outputs.as_ptr().addr()
+    /// An identity for this engine value, unique in the process (a clone gets its own).
+    /// Never 0.
+    pub(super) fn identity(&self) -> u64 {
+        self.id.get()
     }
 
     /// A scratch buffer sized for this engine.

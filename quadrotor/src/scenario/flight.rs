@@ -7,7 +7,7 @@ use crate::error::{Error, positive, steps_per};
 use crate::model::{Actuator, Mixer};
 use crate::sense::Noisy;
 use crate::simulation::{Plant, Simulation, Timing};
-use crate::trajectory::Trajectory;
+use crate::trajectory::{Trajectory, recorded_samples};
 
 /// Runs `s` on `dynamics` with `controller`; see [`Scenario::run`].
 pub(crate) fn run<D, C>(s: &Scenario, dynamics: D, controller: &mut C) -> Result<Trajectory, Error>
@@ -17,13 +17,7 @@ where
 {
     positive("dt", s.dt)?;
     let steps = steps_per("duration", s.duration, s.dt)?;
-    if s.record_every == 0 {
-        return Err(Error::InvalidParameter {
-            name: "record_every",
-            value: 0.0,
-            reason: "must be at least 1",
-        });
-    }
+    recorded_samples(steps, s.record_every, s.duration)?;
     let mixer = Mixer::new(&s.params, &s.model.limits)?;
     let actuator = Actuator::new(mixer, &s.params, s.model.motor_lag)?;
     let sensor = Noisy::new(&s.sensor, s.dt, s.seed)?;

@@ -12,9 +12,9 @@ use crate::integrate::IntegratorKind;
 use crate::model::{
     Command, Disturbance, DisturbanceSchedule, StandConfig, StandDynamics, StandInput,
 };
-use crate::sense::{DelayLine, Perfect};
+use crate::sense::{DelayLine, Perfect, delay_steps};
 use crate::simulation::{Actuate, Actuated, Simulation, Timing};
-use crate::trajectory::Trajectory;
+use crate::trajectory::{Trajectory, recorded_samples};
 
 /// A test-stand experiment (docs/PAPER.md §8.3).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -158,20 +158,12 @@ impl StandScenario {
         if let Some(tau) = c.motor_lag {
             positive("stand.motor_lag", tau)?;
         }
-        non_negative("stand.command_delay", c.command_delay)?;
         let steps = steps_per("duration", self.duration, self.dt)?;
         let control_every = steps_per("control_period", self.control_period, self.dt)?;
-        let delay = if c.command_delay > 0.0 {
-            steps_per("stand.command_delay", c.command_delay, self.dt)?
-        } else {
-            0
-        };
-        if self.record_every == 0 {
-            return Err(Error::InvalidParameter {
-                name: "record_every",
-                value: 0.0,
-                reason: "must be at least 1",
-            });
+        let delay = delay_steps("stand.command_delay", c.command_delay, self.dt)?;
+        recorded_samples(steps, self.record_every, self.duration)?;
+        if let Some(d) = &self.disturbances {
+            d.validate()?;
         }
         let events = self.events();
         let mut sim = Simulation {
