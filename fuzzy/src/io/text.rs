@@ -8,7 +8,6 @@ use std::vec::Vec;
 use super::{LoadError, Location, Within};
 use crate::SpecError;
 use crate::norm::{SNormKind, TNormKind};
-use crate::rule::RuleError;
 
 /// A place in a text: 1-based line and column.
 pub(crate) type Pos = (usize, usize);
@@ -130,7 +129,7 @@ impl Index {
                 })
             }
             SpecError::Rule(e) => {
-                let (rule, col) = rule_place(e);
+                let (rule, col) = e.place();
                 if let Some(&(line, start)) = self.rules.get(rule) {
                     let at = at(path, (line, start + col.saturating_sub(1)));
                     return LoadError::Rule {
@@ -146,18 +145,6 @@ impl Index {
             at: at(path, pos.unwrap_or((1, 1))),
             error,
         }
-    }
-}
-
-/// The rule index and 1-based column a rule error names (column 1 when it names none).
-fn rule_place(e: &RuleError) -> (usize, usize) {
-    match e {
-        RuleError::Syntax { rule, column, .. }
-        | RuleError::UnknownVariable { rule, column, .. }
-        | RuleError::UnknownTerm { rule, column, .. }
-        | RuleError::WrongRole { rule, column, .. }
-        | RuleError::Weight { rule, column, .. } => (*rule, *column),
-        RuleError::NoConsequent { rule } | RuleError::TooDeep { rule, .. } => (*rule, 1),
     }
 }
 

@@ -111,3 +111,18 @@ pub enum RuleError {
         weight: f64,
     },
 }
+
+impl RuleError {
+    /// The rule index and 1-based column the error names (column 1 when it names none), for
+    /// the format readers that turn it into a file location.
+    pub(crate) fn place(&self) -> (usize, usize) {
+        match self {
+            RuleError::Syntax { rule, column, .. }
+            | RuleError::UnknownVariable { rule, column, .. }
+            | RuleError::UnknownTerm { rule, column, .. }
+            | RuleError::WrongRole { rule, column, .. }
+            | RuleError::Weight { rule, column, .. } => (*rule, *column),
+            RuleError::NoConsequent { rule } | RuleError::TooDeep { rule, .. } => (*rule, 1),
+        }
+    }
+}

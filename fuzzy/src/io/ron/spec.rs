@@ -8,14 +8,7 @@ use crate::{RuleError, SpecError};
 
 impl Source<'_> {
     pub(super) fn rule_error(&self, error: RuleError) -> LoadError {
-        let (rule, column) = match &error {
-            RuleError::Syntax { rule, column, .. }
-            | RuleError::UnknownVariable { rule, column, .. }
-            | RuleError::UnknownTerm { rule, column, .. }
-            | RuleError::WrongRole { rule, column, .. }
-            | RuleError::Weight { rule, column, .. } => (*rule, *column),
-            RuleError::NoConsequent { rule } | RuleError::TooDeep { rule, .. } => (*rule, 1),
-        };
+        let (rule, column) = error.place();
         LoadError::Rule {
             at: self.rule(rule, column),
             error,
