@@ -44,6 +44,15 @@ impl Scratch {
         if self.owner != owner {
             self.owner = owner;
             self.last.clear();
+            // The exact and Jacobian buffers depend only on the engine, which the id names,
+            // so they are sized once per engine rather than on every call.
+            let need = engine.outputs.iter().filter_map(|o| o.exact.as_ref());
+            let need = need
+                .map(|e| (e.capacity(), e.terms()))
+                .fold((0, 0), |a, b| (a.0.max(b.0), a.1.max(b.1)));
+            self.exact.reserve(need.0, need.1);
+            let probe = engine.inputs.len() + 2 * engine.outputs.len();
+            self.probe.reserve(probe.saturating_sub(self.probe.len()));
         }
         fn fit<T: Clone>(v: &mut Vec<T>, len: usize, fill: T) {
             if v.len() != len {
@@ -59,13 +68,6 @@ impl Scratch {
         fit(&mut self.samples, engine.total_points, 0.0);
         fit(&mut self.last, engine.outputs.len(), None);
         fit(&mut self.spans, engine.outputs.len(), 0..0);
-        let need = engine.outputs.iter().filter_map(|o| o.exact.as_ref());
-        let need = need
-            .map(|e| (e.capacity(), e.terms()))
-            .fold((0, 0), |a, b| (a.0.max(b.0), a.1.max(b.1)));
-        self.exact.reserve(need.0, need.1);
-        let probe = engine.inputs.len() + 2 * engine.outputs.len();
-        self.probe.reserve(probe.saturating_sub(self.probe.len()));
     }
 
     /// The strength of each rule in the last evaluation (antecedent degree × weight), in
