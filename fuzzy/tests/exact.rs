@@ -10,8 +10,8 @@ use common::paper;
 use fuzzy::defuzz::{Bisector, Centroid, DefuzzifierKind, Method, Placement, Sampling};
 use fuzzy::norm::TNormKind;
 use fuzzy::term::{
-    Arc, Bell, Cosine, Gaussian, GaussianProduct, PiShape, SemiEllipse, Shape, Sigmoid, Spike,
-    Trapezoid, Triangle,
+    Arc, Bell, Cosine, FormulaShape, Gaussian, GaussianProduct, PiShape, SemiEllipse, Shape,
+    Sigmoid, Spike, Trapezoid, Triangle,
 };
 use fuzzy::{Engine, EngineSpec, Error, InputVariable, OutputVariable, SpecError};
 use proptest::prelude::*;
@@ -175,6 +175,17 @@ fn every_shape_and_implication_matches_a_million_points() {
         (
             Sigmoid::new(0.5, -6.0).unwrap().into(),
             Sigmoid::new(1.0, 9.0).unwrap().into(),
+            1e-8,
+        ),
+        // Formulas of x: one smooth, one with kinks where it is clamped to 0 and at its
+        // peak, both integrated by quadrature.
+        (
+            FormulaShape::new("exp(-((x - 0.2) / 0.25)^2)")
+                .unwrap()
+                .into(),
+            FormulaShape::new("1.5 - abs(x - 0.8) / 0.4")
+                .unwrap()
+                .into(),
             1e-8,
         ),
     ];

@@ -268,27 +268,151 @@ fn fll_reads_writes_and_locates_formulas() {
         "{err}"
     );
     assert_eq!((at.line, at.column), place(&bad, "r) * pi"), "{err}");
-    // As a membership function of `x` (an input, a Mamdani output): unsupported, named.
-    let bad = FLL.replace("term: low Ramp 4 0", "term: low Function 1 - x / 4");
+    // In an input, a membership function of `x`: the same degrees as the Ramp it replaces,
+    // (x − 4)/(0 − 4) = 1 − x/4, so the same outputs.
+    let as_mf = FLL.replace("term: low Ramp 4 0", "term: low Function 1 - x / 4");
+    let f = Engine::from_str_as(FileFormat::Fll, &as_mf).unwrap();
+    for row in [[0.5, 1.0], [1.5, 3.0], [-1.0, 0.25], [2.0, 3.5]] {
+        let (a, b) = (e.evaluate(&row).unwrap(), f.evaluate(&row).unwrap());
+        assert!((a[0] - b[0]).abs() < 1e-12, "{row:?}: {a:?} vs {b:?}");
+    }
+    let text = f.to_string_as(FileFormat::Fll).unwrap();
+    assert!(text.contains("term: low Function 1 - x / 4\n"), "{text}");
+    assert_eq!(
+        Engine::from_str_as(FileFormat::Fll, &text).unwrap().spec(),
+        f.spec()
+    );
+    // Naming another variable there is an error at the name's column.
+    let bad = FLL.replace("term: low Ramp 4 0", "term: low Function 1 - p / 4");
     let err = Engine::from_str_as(FileFormat::Fll, &bad).unwrap_err();
-    let LoadError::Unsupported { at, item, .. } = &err else {
+    let LoadError::Spec { at, error } = &err else {
         panic!("{err:?}")
     };
-    assert!(item.contains("`low`") && item.contains("`q`"), "{err}");
-    assert_eq!((at.line, at.column), place(&bad, "Function 1"), "{err}");
-    let bad = FLL
-        .replace(
+    assert!(
+        matches!(error, SpecError::Shape { variable, term, error: ShapeError::Formula { column: 5, problem: FormulaProblem::NotX } } if variable == "q" && term == "low"),
+        "{err}"
+    );
+    assert_eq!((at.line, at.column), place(&bad, "p / 4"), "{err}");
+    // In an output that is not weighted, `Function` is a membership function of `x` too:
+    // here f1 names p and q, which is an error at `p`.
+    let mamdani = |fll: &str| {
+        fll.replace(
             "defuzzifier: WeightedAverage TakagiSugeno",
             "defuzzifier: Centroid",
         )
         .replace("aggregation: none", "aggregation: Maximum")
-        .replace("implication: none", "implication: Minimum");
+        .replace("implication: none", "implication: Minimum")
+    };
+    let bad = mamdani(FLL);
     let err = Engine::from_str_as(FileFormat::Fll, &bad).unwrap_err();
-    let LoadError::Unsupported { at, item, .. } = &err else {
+    let LoadError::Spec { at, error } = &err else {
         panic!("{err:?}")
     };
-    assert!(item.contains("`f1`"), "{err}");
-    assert_eq!(at.line, place(&bad, "f1 Function").0, "{err}");
+    assert!(
+        matches!(error, SpecError::Shape { variable, term, error: ShapeError::Formula { column: 3, problem: FormulaProblem::NotX } } if variable == "z" && term == "f1"),
+        "{err}"
+    );
+    assert_eq!((at.line, at.column), place(&bad, "p - q + 1"), "{err}");
+    // Written in `x`, it loads, and the output term is the formula's clamped degree.
+    let good = mamdani(FLL)
+        .replace(
+            "f1 Function 2*p - q + 1",
+            "f1 Function 1 - abs(x + 20) / 10",
+        )
+        .replace("f2 Function max(p, q) * pi", "f2 Function (x - 10) / 20");
+    let m = Engine::from_str_as(FileFormat::Fll, &good).unwrap();
+    let z = &m.outputs()[0];
+    let degree = |t: usize, x: f64| z.terms[t].membership(x);
+    assert_eq!(
+        (degree(0, -20.0), degree(0, -15.0), degree(0, 0.0)),
+        (1.0, 0.5, 0.0)
+    );
+    assert_eq!(
+        (degree(1, 0.0), degree(1, 20.0), degree(1, 40.0)),
+        (0.0, 0.5, 1.0)
+    );
+    // p = −2 fires only f1 (a triangle about −20): the centroid is near −20.
+    let y = m.evaluate(&[-2.0, 0.0]).unwrap()[0];
+    assert!((y + 20.0).abs() < 0.05, "{y}");
+}
+
+/// A Mamdani engine whose input and output terms are formulas of `x`.
+const RON_MF: &str = r#"Engine(
+    inputs: {
+        "a": (range: (min: 0.0, max: 1.0), terms: {
+            "LOW": Formula("1 - x"),
+            "HIGH": Formula("x^2"),
+        }),
+    },
+    outputs: {
+        "y": (
+            range: (min: 0.0, max: 1.0),
+            sampling: (placement: Exact),
+            terms: {
+                "DOWN": Formula("1 - 2*x"),
+                "UP": Ramp(start: 0.5, end: 1.0),
+            },
+        ),
+    },
+    rules: [
+        "if a is LOW then y is DOWN",
+        "if a is HIGH then y is UP",
+    ],
+)"#;
+
+#[test]
+fn ron_formulas_of_x_are_membership_functions() {
+    let e = Engine::from_ron_str(RON_MF).unwrap();
+    let a = &e.inputs()[0];
+    assert_eq!(
+        (a.terms[0].membership(0.25), a.terms[1].membership(0.5)),
+        (0.75, 0.25)
+    );
+    // `1 - x` and `1 - 2*x` are Ramps from 1 and 0.5 down to 0: with them as Ramps (their
+    // closed-form pieces against the formulas' quadrature) the outputs agree.
+    let ramps = RON_MF
+        .replace(r#"Formula("1 - x")"#, "Ramp(start: 1.0, end: 0.0)")
+        .replace(r#"Formula("1 - 2*x")"#, "Ramp(start: 0.5, end: 0.0)");
+    let r = Engine::from_ron_str(&ramps).unwrap();
+    for x in [0.0, 0.3, 0.5, 0.9] {
+        let (f, g) = (e.evaluate(&[x]).unwrap()[0], r.evaluate(&[x]).unwrap()[0]);
+        assert!((f - g).abs() < 1e-9, "{x}: {f} vs {g}");
+    }
+    let text = e.spec().to_ron_string().unwrap();
+    assert!(text.contains(r#""LOW": Formula("1 - x")"#), "{text}");
+    assert_eq!(Engine::from_ron_str(&text).unwrap().spec(), e.spec());
+    // Another variable in an input's formula: at the term, with the column in the formula.
+    let bad = RON_MF.replace(r#"Formula("x^2")"#, r#"Formula("x^2 + y")"#);
+    let err = Engine::from_ron_str(&bad).unwrap_err();
+    let LoadError::Spec { at, error } = &err else {
+        panic!("{err:?}")
+    };
+    assert!(
+        matches!(error, SpecError::Shape { variable, term, error: ShapeError::Formula { column: 7, problem: FormulaProblem::NotX } } if variable == "a" && term == "HIGH"),
+        "{err}"
+    );
+    assert_eq!(at.line, place(&bad, "Formula(\"x^2 + y").0, "{err}");
+    // and in a Mamdani output's.
+    let bad = RON_MF.replace(r#"Formula("1 - 2*x")"#, r#"Formula("1 - 2*a")"#);
+    let err = Engine::from_ron_str(&bad).unwrap_err();
+    assert!(
+        matches!(&err, LoadError::Spec { error: SpecError::Shape { variable, term, error: ShapeError::Formula { problem: FormulaProblem::NotX, .. } }, .. } if variable == "y" && term == "DOWN"),
+        "{err}"
+    );
+    // `.fis` has no such term: an error naming it, not a silent change (with the fallback
+    // and grid MATLAB has, so that the term is what it cannot hold).
+    let matlab = RON_MF.replace(
+        "sampling: (placement: Exact),",
+        "sampling: (points: 101, placement: Endpoints), fallback: Value(0.5),",
+    );
+    let err = Engine::from_ron_str(&matlab)
+        .unwrap()
+        .to_string_as(FileFormat::Fis)
+        .unwrap_err();
+    let LoadError::CannotHold { item, .. } = &err else {
+        panic!("{err:?}")
+    };
+    assert!(item.contains("`LOW`"), "{err}");
 }
 
 #[test]

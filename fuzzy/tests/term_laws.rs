@@ -12,9 +12,9 @@
 #![allow(clippy::unwrap_used)]
 
 use fuzzy::term::{
-    Arc, Bell, Binary, Concave, Constant, Cosine, Discrete, Gaussian, GaussianProduct,
-    MembershipFunction, PiShape, Ramp, Rectangle, SShape, SemiEllipse, Shape, Sigmoid,
-    SigmoidDifference, SigmoidProduct, Spike, Term, Trapezoid, Triangle, ZShape,
+    Arc, Bell, Binary, Concave, Constant, Cosine, Discrete, FormulaShape, Gaussian,
+    GaussianProduct, MembershipFunction, PiShape, Ramp, Rectangle, SShape, SemiEllipse, Shape,
+    Sigmoid, SigmoidDifference, SigmoidProduct, Spike, Term, Trapezoid, Triangle, ZShape,
 };
 use proptest::prelude::*;
 
@@ -279,6 +279,22 @@ fn discontinuous() -> impl Strategy<Value = Shape> {
     ]
 }
 
+/// Formulas of `x` that leave \[0, 1\], have no value (NaN) on part of the line, jump or
+/// overflow: the shape clamps them to \[0, h\] and gives 0 where there is no value.
+fn formula() -> impl Strategy<Value = Shape> {
+    let text = prop_oneof![
+        (loc(), width()).prop_map(|(m, w)| format!("1 - abs(x - ({m:?})) / {w:?}")),
+        (loc(), width()).prop_map(|(m, w)| format!("(x - ({m:?})) / {w:?}")),
+        loc().prop_map(|m| format!("sqrt(x - ({m:?}))")),
+        loc().prop_map(|m| format!("log(x - ({m:?}))")),
+        Just("x / x".to_string()),
+        Just("exp(x) * 1e300".to_string()),
+        Just("floor(x) % 2".to_string()),
+        Just("tan(x)".to_string()),
+    ];
+    text.prop_map(|t| Shape::from(FormulaShape::new(t).unwrap()))
+}
+
 /// Every shape, with a random height.
 fn any_shape() -> impl Strategy<Value = Shape> {
     (
@@ -286,6 +302,7 @@ fn any_shape() -> impl Strategy<Value = Shape> {
             3 => continuous().prop_map(|c| c.shape),
             1 => square_root_ends().prop_map(|c| c.shape),
             1 => discontinuous(),
+            1 => formula(),
         ],
         height(),
     )
@@ -406,9 +423,17 @@ proptest! {
     }
 
     #[test]
-    fn ron_round_trip(shape in any_shape()) {
+    fn ron_round_trip(shape in any_shape(), x in input()) {
         let text = ron::to_string(&shape).unwrap();
         let back: Shape = ron::from_str(&text).unwrap();
+        if let (Shape::Formula(f), Shape::Formula(b)) = (&shape, &back) {
+            // A formula's height is written into its text, `min(h, h * (text))`: the same
+            // degree, bit for bit, at height 1.
+            prop_assert_eq!(back.membership(x).to_bits(), shape.membership(x).to_bits());
+            prop_assert_eq!(b.height(), 1.0);
+            prop_assert_eq!(b.source() == f.source(), f.height() == 1.0);
+            return Ok(());
+        }
         prop_assert_eq!(&back, &shape, "{}", text);
         prop_assert_eq!(text.contains("height"), shape.height() != 1.0, "{}", text);
         let term = Term::new("NB", shape);

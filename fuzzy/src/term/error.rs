@@ -126,6 +126,13 @@ pub enum ShapeError {
         /// Values given.
         got: usize,
     },
+    /// A shape without numeric parameters ([`FormulaShape`](super::FormulaShape)) given
+    /// to a positional constructor ([`ShapeInfo::build`](super::ShapeInfo::build)).
+    #[error("{shape}: has no numeric parameters (it is written as its text)")]
+    NotPositional {
+        /// The shape, as spelled in files.
+        shape: &'static str,
+    },
     /// A [`Formula`](super::Formula) whose text does not parse.
     #[error("Formula: column {column}: {problem}")]
     Formula {

@@ -273,6 +273,10 @@ pub enum FormulaProblem {
         /// What is there.
         found: FoundToken,
     },
+    /// A variable other than `x` in a membership function's formula
+    /// ([`FormulaShape`](super::FormulaShape)).
+    #[error("a membership function's formula names only `x`")]
+    NotX,
     /// A call of a name that is not a function.
     #[error("unknown function{}", match .suggestion { Some(s) => alloc::format!(" (did you mean `{s}`?)"), None => String::new() })]
     UnknownFunction {

@@ -75,7 +75,7 @@ fn check(shape: &Shape, lo: f64, hi: f64, tol: f64) {
 #[test]
 fn every_registered_shape_integrates_like_a_fine_grid() {
     for info in ShapeInfo::all() {
-        let shape = info.build(info.example()).unwrap();
+        let shape = info.example_shape();
         // Jumps (Rectangle, Binary) cost the midpoint rule up to one cell of error.
         for s in [shape.clone(), shape.with_height(0.5).unwrap()] {
             check(&s, -1.5, 2.5, 1e-5);

@@ -32,6 +32,7 @@
 //! | [`Binary`] | 1 from start towards direction, else 0 | — | — | `Binary` |
 //! | [`Constant`] | v | — | — | `Constant` |
 //! | [`Discrete`] | piecewise linear through (xᵢ, yᵢ), constant beyond the ends | — | `piecemf` (3 points) | `Discrete` |
+//! | [`FormulaShape`] | clamp(f(x), 0, 1), f a formula of `x` (NaN is 0) | — | — | `Function` |
 //!
 //! Shapes are validated when they are built, by constructor or by deserialization
 //! (`#[serde(try_from)]`), so a [`Shape`] that exists is always valid.
@@ -157,6 +158,7 @@ mod cosine;
 mod discrete;
 mod error;
 mod formula;
+mod formula_shape;
 mod function;
 mod gaussian;
 mod gaussian_product;
@@ -184,6 +186,7 @@ pub use discrete::Discrete;
 pub use error::ShapeError;
 pub(crate) use formula::Program;
 pub use formula::{Formula, FormulaProblem, FoundToken};
+pub use formula_shape::FormulaShape;
 pub use function::{CustomFunction, Function, FunctionOfInputs, Linear};
 pub use gaussian::Gaussian;
 pub use gaussian_product::GaussianProduct;

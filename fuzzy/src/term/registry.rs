@@ -181,6 +181,18 @@ impl ShapeInfo {
         self.example
     }
 
+    /// An example of this shape for tests: built from [`example`](Self::example), or for
+    /// the one shape without numeric parameters, a [`FormulaShape`](super::FormulaShape).
+    #[cfg(test)]
+    pub(crate) fn example_shape(&self) -> Shape {
+        match self.build(self.example) {
+            Ok(s) => s,
+            Err(_) => super::FormulaShape::new("1 - abs(x - 0.5) / 0.75")
+                .map(Shape::from)
+                .expect("a valid formula"),
+        }
+    }
+
     /// Builds the shape from positional parameters (see the type's documentation).
     ///
     /// # Errors
@@ -274,7 +286,7 @@ mod tests {
                     ours.sort_unstable();
                     theirs.sort_unstable();
                     assert_eq!(ours, theirs, "{}", f.name());
-                    let shape = info.build(info.example()).unwrap();
+                    let shape = info.example_shape();
                     let values = info.to_foreign(f, &shape);
                     assert_eq!(
                         info.build_foreign(f, &values).unwrap(),

@@ -10,15 +10,28 @@ use serde::{Deserialize, Serialize};
 
 use super::registry::{Compat, Positional, build};
 use super::{
-    Arc, Bell, Binary, Concave, Constant, Cosine, Discrete, Gaussian, GaussianProduct,
-    MembershipFunction, PiShape, Ramp, Rectangle, SShape, SemiEllipse, ShapeError, ShapeInfo,
-    Sigmoid, SigmoidDifference, SigmoidProduct, Spike, Trapezoid, Triangle, ZShape,
+    Arc, Bell, Binary, Concave, Constant, Cosine, Discrete, FormulaShape, Gaussian,
+    GaussianProduct, MembershipFunction, PiShape, Ramp, Rectangle, SShape, SemiEllipse, ShapeError,
+    ShapeInfo, Sigmoid, SigmoidDifference, SigmoidProduct, Spike, Trapezoid, Triangle, ZShape,
 };
+
+/// The type a `shapes!` entry holds: its own name, or the one after `=`.
+macro_rules! shape_type {
+    ($variant:ident) => {
+        $variant
+    };
+    ($variant:ident, $ty:ident) => {
+        $ty
+    };
+}
 
 /// Writes the enum, its static-dispatch `MembershipFunction` impl, `kind_name`, `height`,
 /// `params`, one `From` per variant, and the registry, so a new shape is one line here.
+///
+/// An entry is `Variant` (the variant holds the type of the same name) or `Variant =
+/// Type`.
 macro_rules! shapes {
-    ($($(#[$doc:meta])* $variant:ident,)+) => {
+    ($($(#[$doc:meta])* $variant:ident $(= $ty:ident)?,)+) => {
         /// Any built-in membership function; what files deserialize into.
         ///
         /// Externally tagged in serde: `Triangle(a: 0.0, b: 0.5, c: 1.0)` in RON (with
@@ -39,7 +52,7 @@ macro_rules! shapes {
         #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
         #[non_exhaustive]
         pub enum Shape {
-            $($(#[$doc])* $variant($variant),)+
+            $($(#[$doc])* $variant(shape_type!($variant $(, $ty)?)),)+
         }
 
         impl MembershipFunction for Shape {
@@ -56,7 +69,7 @@ macro_rules! shapes {
             #[must_use]
             pub fn kind_name(&self) -> &'static str {
                 match self {
-                    $(Shape::$variant(_) => <$variant as Positional>::NAME,)+
+                    $(Shape::$variant(_) => <shape_type!($variant $(, $ty)?) as Positional>::NAME,)+
                 }
             }
 
@@ -114,20 +127,20 @@ macro_rules! shapes {
         }
 
         pub(super) const REGISTRY: &[ShapeInfo] = &[$(ShapeInfo {
-            name: <$variant as Positional>::NAME,
-            fields: <$variant as Positional>::FIELDS,
-            matlab: <$variant as Compat>::MATLAB,
-            fuzzylite: <$variant as Compat>::FUZZYLITE,
-            example: <$variant as Compat>::EXAMPLE,
-            build: build::<$variant>,
+            name: <shape_type!($variant $(, $ty)?) as Positional>::NAME,
+            fields: <shape_type!($variant $(, $ty)?) as Positional>::FIELDS,
+            matlab: <shape_type!($variant $(, $ty)?) as Compat>::MATLAB,
+            fuzzylite: <shape_type!($variant $(, $ty)?) as Compat>::FUZZYLITE,
+            example: <shape_type!($variant $(, $ty)?) as Compat>::EXAMPLE,
+            build: build::<shape_type!($variant $(, $ty)?)>,
         },)+];
 
-        pub(super) const NAMES: &[&str] = &[$(<$variant as Positional>::NAME,)+];
+        pub(super) const NAMES: &[&str] = &[$(<shape_type!($variant $(, $ty)?) as Positional>::NAME,)+];
 
         $(
-            impl From<$variant> for Shape {
+            impl From<shape_type!($variant $(, $ty)?)> for Shape {
                 #[inline]
-                fn from(s: $variant) -> Self {
+                fn from(s: shape_type!($variant $(, $ty)?)) -> Self {
                     Shape::$variant(s)
                 }
             }
@@ -178,6 +191,9 @@ shapes! {
     Constant,
     /// [`Discrete`].
     Discrete,
+    /// [`FormulaShape`]: a formula of `x` (fuzzylite's `Function` as a membership function).
+    #[serde(rename = "Formula")]
+    Formula = FormulaShape,
 }
 
 impl Shape {
@@ -261,16 +277,34 @@ mod tests {
         for info in ShapeInfo::all() {
             let name = info.name();
             assert_eq!(ShapeInfo::find(name).map(ShapeInfo::name), Some(name));
-            let shape = info.build(info.example()).unwrap();
+            let shape = info.example_shape();
             assert_eq!(shape.kind_name(), name);
             assert_eq!(shape.info().name(), name);
-            assert_eq!(info.build(&shape.params()).unwrap(), shape, "{name}");
             let high = shape.clone().with_height(0.5).unwrap();
-            assert_eq!(info.build(&high.params()).unwrap(), high, "{name}");
+            // A formula is its text, not numbers.
+            let positional = name != "Formula";
+            if positional {
+                assert_eq!(info.build(&shape.params()).unwrap(), shape, "{name}");
+                assert_eq!(info.build(&high.params()).unwrap(), high, "{name}");
+            } else {
+                assert!(shape.params().is_empty());
+                assert!(matches!(
+                    info.build(&[0.5]),
+                    Err(ShapeError::NotPositional { .. })
+                ));
+            }
             for s in [&shape, &high] {
                 let text = options().to_string(s).unwrap();
                 assert!(text.starts_with(&alloc::format!("{name}(")), "{text}");
                 let back: Shape = options().from_str(&text).unwrap();
+                if !positional {
+                    // A height is written into the text (see `FormulaShape`): the same
+                    // degrees, at height 1.
+                    for x in [-1.0, 0.0, 0.25, 0.5, 1.0, 2.0] {
+                        assert_eq!(back.membership(x), s.membership(x), "{text} at {x}");
+                    }
+                    continue;
+                }
                 assert_eq!(&back, s, "{text}");
                 let given = info
                     .fields()
@@ -284,7 +318,7 @@ mod tests {
                 assert_eq!(given.count(), expected, "{text}");
             }
             let too_many: Vec<f64> = (0..info.fields().len() + 1).map(|_| 0.5).collect();
-            if name != "Discrete" {
+            if positional && name != "Discrete" {
                 assert!(
                     matches!(info.build(&too_many), Err(ShapeError::Arity { .. })),
                     "{name}"

@@ -11,9 +11,9 @@ use fuzzy::defuzz::{
 use fuzzy::norm::{SNormKind, TNormKind};
 use fuzzy::rule::{Activation, Antecedent, Comparison, Hedge, Rule, RuleBase};
 use fuzzy::term::{
-    Arc, Bell, Binary, Concave, Constant, Cosine, Discrete, Gaussian, GaussianProduct, PiShape,
-    Ramp, Rectangle, SShape, SemiEllipse, Shape, Sigmoid, SigmoidDifference, SigmoidProduct, Spike,
-    Term, Trapezoid, Triangle, ZShape,
+    Arc, Bell, Binary, Concave, Constant, Cosine, Discrete, FormulaShape, Gaussian,
+    GaussianProduct, PiShape, Ramp, Rectangle, SShape, SemiEllipse, Shape, Sigmoid,
+    SigmoidDifference, SigmoidProduct, Spike, Term, Trapezoid, Triangle, ZShape,
 };
 use fuzzy::{EngineSpec, Fallback, InputVariable, OutOfRange, OutputVariable, Universe};
 use proptest::prelude::*;
@@ -136,7 +136,24 @@ pub fn shape() -> impl Strategy<Value = Shape> {
                 Discrete::new(xs.into_iter().zip(ys).collect::<Vec<_>>()).unwrap()
             )),
     ];
-    (kinds, height()).prop_map(|(s, h)| s.with_height(h).unwrap())
+    prop_oneof![
+        20 => (kinds, height()).prop_map(|(s, h)| s.with_height(h).unwrap()),
+        // At height 1: a formula's height is written into its text, so a file gives the
+        // same degrees back but not the same shape.
+        1 => formula_shape(),
+    ]
+}
+
+/// A [`FormulaShape`] of `x`: a bump, a Gaussian, a square root (no value below its
+/// start, degree 0 there) or a wave, with the file-format numbers of `number()`.
+pub fn formula_shape() -> impl Strategy<Value = Shape> {
+    let text = prop_oneof![
+        (number(), positive()).prop_map(|(m, w)| format!("1 - abs(x - ({m:?})) / {w:?}")),
+        (number(), positive()).prop_map(|(m, s)| format!("exp(-((x - ({m:?})) / {s:?})^2)")),
+        number().prop_map(|m| format!("sqrt(x - ({m:?}))")),
+        (0.0..=1.0f64, -2.0..=2.0f64).prop_map(|(a, b)| format!("{a:?} + {b:?} * sin(3*x)")),
+    ];
+    text.prop_map(|t| Shape::from(FormulaShape::new(t).unwrap()))
 }
 
 pub fn tnorm() -> impl Strategy<Value = TNormKind> {

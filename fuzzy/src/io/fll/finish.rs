@@ -13,7 +13,7 @@ use super::{FllOptions, UnlockedInputs};
 use crate::defuzz::Sampling;
 use crate::norm::{SNormKind, TNormKind};
 use crate::rule::{Antecedent, RuleBase};
-use crate::term::{Function, ShapeInfo, Term};
+use crate::term::{Formula, FormulaShape, Function, ShapeInfo, Term};
 use crate::{EngineSpec, Fallback, InputVariable, OutOfRange, SpecError};
 
 pub(super) fn norm_error(
@@ -37,8 +37,36 @@ pub(super) fn norm_error(
 /// v` is read as a Takagi–Sugeno constant (turned back into a flat degree by [`finish`] if
 /// the output is not weighted), `Linear c1 … cn [k]` as a linear function (fuzzylite:
 /// one coefficient per input, then an optional constant, default 0) and `Function text`
-/// as a [`Formula`](crate::term::Formula) over the inputs.
+/// as a [`Formula`](crate::term::Formula) over the inputs, with the place of its text
+/// (`finish` checks its names, or makes it a membership function of `x` if the output is
+/// not weighted). In an input, `Function text` is a [`FormulaShape`] of `x`.
 pub(super) fn term(
+    path: Option<&Path>,
+    raw: &str,
+    value: &str,
+    vpos: Pos,
+    within: &str,
+    item: &str,
+    inputs: Option<&[InputVariable]>,
+) -> Result<(Term, Option<Pos>), LoadError> {
+    let mut t = value.split_whitespace();
+    if let (Some(name), Some(kind @ "Function")) = (t.next(), t.next()) {
+        let kpos = (vpos.0, column(raw, kind));
+        let (f, place) = formula(path, raw, value, kind, kpos, within, name)?;
+        if inputs.is_some() {
+            // Whether the output is weighted is known at the end of the file (`finish`).
+            return Ok((Term::function(name, f), Some(place)));
+        }
+        let variable = within.split_once(": ").map_or("", |(_, v)| v);
+        return FormulaShape::new(f.source())
+            .map(|s| (Term::new(name, s), None))
+            .map_err(|e| shape_at(path, place, variable, name, e));
+    }
+    numeric_term(path, raw, value, vpos, within, item, inputs).map(|t| (t, None))
+}
+
+/// [`term`] for every type but `Function`.
+fn numeric_term(
     path: Option<&Path>,
     raw: &str,
     value: &str,
@@ -57,11 +85,6 @@ pub(super) fn term(
         ));
     };
     let kpos = (vpos.0, column(raw, kind));
-    if kind == "Function" {
-        let item = format!("term `{name}` of {}", item.trim_start_matches("the "));
-        return formula(path, raw, value, kind, kpos, item, within, name, inputs)
-            .map(|f| Term::function(name, f));
-    }
     // Checked before the parameters: a `Function` holds an expression, not numbers.
     if TS_TERMS.contains(&kind) {
         return Err(unsupported(
@@ -141,63 +164,72 @@ pub(super) fn term(
         .map_err(shape_error)
 }
 
-/// `Function text` (the rest of the line after `kind`, a subslice of `value`): the formula,
-/// its names checked against `inputs`; errors at their column in the line. In an input it is
-/// a membership function of `x`, which the crate does not read.
-#[allow(clippy::too_many_arguments)]
+/// `Function text` (the rest of the line after `kind`, a subslice of `value`), parsed,
+/// with the place of its first character; a parse error at its column in the line.
 fn formula(
     path: Option<&Path>,
     raw: &str,
     value: &str,
     kind: &str,
     kpos: Pos,
-    item: String,
     within: &str,
     term: &str,
-    inputs: Option<&[InputVariable]>,
-) -> Result<Function, LoadError> {
-    let Some(inputs) = inputs else {
-        return Err(unsupported(
-            path,
-            kpos,
-            item,
-            "a `Function` term as a membership function of `x` (the crate reads it only as a Takagi–Sugeno value)",
-        ));
-    };
+) -> Result<(Formula, Pos), LoadError> {
     let start = (kind.as_ptr() as usize).wrapping_sub(value.as_ptr() as usize) + kind.len();
     let text = value.get(start..).unwrap_or("").trim();
-    let col = column(raw, text);
-    let variable = within.split_once(": ").map_or("", |(_, v)| v).to_string();
-    let term = term.to_string();
-    let f = crate::term::Formula::new(text).map_err(|error| {
-        let c = match error {
-            crate::ShapeError::Formula { column, .. } => column,
-            _ => 1,
-        };
-        LoadError::Spec {
-            at: at(path, (kpos.0, col + c - 1)),
-            error: SpecError::Shape {
-                variable: variable.clone(),
-                term: term.clone(),
-                error,
-            },
-        }
-    })?;
+    let place = (kpos.0, column(raw, text));
+    let variable = within.split_once(": ").map_or("", |(_, v)| v);
+    let f = Formula::new(text).map_err(|error| shape_at(path, place, variable, term, error))?;
+    Ok((f, place))
+}
+
+/// A formula's [`ShapeError`] placed at its column, counted from the text's `place`.
+fn shape_at(
+    path: Option<&Path>,
+    place: Pos,
+    variable: &str,
+    term: &str,
+    error: crate::ShapeError,
+) -> LoadError {
+    let c = match error {
+        crate::ShapeError::Formula { column, .. } => column,
+        _ => 1,
+    };
+    LoadError::Spec {
+        at: at(path, (place.0, place.1 + c - 1)),
+        error: SpecError::Shape {
+            variable: variable.to_string(),
+            term: term.to_string(),
+            error,
+        },
+    }
+}
+
+/// A Takagi–Sugeno formula's names checked against the engine's `inputs`; the first
+/// unknown one is an error at its column, counted from the text's `place`.
+fn bind_check(
+    path: Option<&Path>,
+    place: Pos,
+    f: &Formula,
+    variable: &str,
+    term: &str,
+    inputs: &[InputVariable],
+) -> Result<(), LoadError> {
     let names: Vec<&str> = inputs.iter().map(|v| v.name.as_str()).collect();
-    if let Err((name, c)) = f.bind(&names) {
-        return Err(LoadError::Spec {
-            at: at(path, (kpos.0, col + c - 1)),
+    match f.bind(&names) {
+        Ok(_) => Ok(()),
+        Err((name, c)) => Err(LoadError::Spec {
+            at: at(path, (place.0, place.1 + c - 1)),
             error: SpecError::FormulaName {
-                variable,
-                term,
+                variable: variable.to_string(),
+                term: term.to_string(),
                 name: name.to_string(),
                 column: c,
                 suggestion: crate::suggest::suggest(name, names.iter().copied()),
                 known: crate::suggest::Names(names.iter().map(|n| (*n).to_string()).collect()),
             },
-        });
+        }),
     }
-    Ok(Function::Formula(f))
 }
 
 /// Whether an antecedent uses `and` and `or`.
@@ -292,6 +324,16 @@ pub(super) fn finish(
         let (method, resolution) = o.method.ok_or_else(|| missing("defuzzifier"))?;
         v.defuzzifier = profile.defuzzifier(method);
         if let Some((kind, pos)) = o.weighted_type {
+            for (term, place) in &o.formulas {
+                if let Some(Function::Formula(f)) = v
+                    .terms
+                    .iter()
+                    .find(|t| t.name() == term)
+                    .and_then(Term::as_function)
+                {
+                    bind_check(path, *place, f, &v.name, term, &spec.inputs)?;
+                }
+            }
             weighted(v, kind, pos, options, path)?;
             // Without an aggregation the weights of a repeated term add up (fuzzylite 7,
             // pyfuzzylite 8; fuzzylite 6 ignores the aggregation and weighs each rule).
@@ -309,21 +351,20 @@ pub(super) fn finish(
                     ));
                 }
             };
-            // A `Function` here is a membership function of `x`.
-            if let Some(t) = v
-                .terms
-                .iter()
-                .find(|t| matches!(t.as_function(), Some(Function::Formula(_))))
-            {
-                return Err(unsupported(
-                    path,
-                    index.term(&v.name, t.name()).unwrap_or(here),
-                    format!("term `{}` of output `{}`", t.name(), v.name),
-                    "a `Function` term as a membership function of `x` in an output that is not weighted (the crate reads it only as a Takagi–Sugeno value)",
-                ));
-            }
-            // `Constant v` was read as a Takagi–Sugeno constant: here it is a flat degree.
+            // `Constant v` was read as a Takagi–Sugeno constant: here it is a flat degree,
+            // and a `Function` is a membership function of `x`.
             for t in &mut v.terms {
+                if let Some(Function::Formula(f)) = t.as_function() {
+                    let place = o
+                        .formulas
+                        .iter()
+                        .find(|(n, _)| n == t.name())
+                        .map_or(here, |(_, p)| *p);
+                    let shape = FormulaShape::new(f.source())
+                        .map_err(|e| shape_at(path, place, &v.name, t.name(), e))?;
+                    *t = Term::new(t.name(), shape);
+                    continue;
+                }
                 if let Some(Function::Constant(c)) = t.as_function() {
                     let shape = crate::term::Constant::new(*c).map_err(|error| {
                         index.locate(

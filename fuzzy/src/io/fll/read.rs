@@ -82,6 +82,8 @@ pub(super) struct Output {
     /// `Some(None)` is `aggregation: none`.
     pub(super) aggregation: Option<Option<SNormKind>>,
     pub(super) aggregation_pos: Pos,
+    /// Each `Function` term's name and the place of its text.
+    pub(super) formulas: Vec<(String, Pos)>,
 }
 
 /// The type of fuzzylite's weighted defuzzifiers.
@@ -294,6 +296,7 @@ pub(super) fn read(
                         lock_previous: false,
                         aggregation: None,
                         aggregation_pos: vpos,
+                        formulas: Vec::new(),
                     });
                     spec.outputs.push(OutputVariable {
                         name,
@@ -366,7 +369,10 @@ pub(super) fn read(
             }
             "term" => {
                 let inputs = (section == Section::Output).then_some(spec.inputs.as_slice());
-                let term = term(path, raw, value, vpos, &within, &item(), inputs)?;
+                let (term, formula) = term(path, raw, value, vpos, &within, &item(), inputs)?;
+                if let (Some(place), Some(o)) = (formula, outputs.last_mut()) {
+                    o.formulas.push((term.name().to_string(), place));
+                }
                 let variable = index
                     .variables
                     .last()

@@ -11,7 +11,7 @@ use std::string::{String, ToString};
 use super::super::LoadError;
 use super::super::text::{snorm_name, tnorm_name, write_number};
 use crate::rule::{Activation, Antecedent, Hedge, Rule, RuleBase};
-use crate::term::{Function, Term};
+use crate::term::{Function, Shape, Term};
 use crate::{EngineSpec, Fallback, OutOfRange};
 
 fn cannot(item: impl Into<String>, reason: impl Into<String>) -> LoadError {
@@ -220,6 +220,19 @@ fn terms(s: &mut String, variable: &str, terms: &[Term]) -> Result<(), LoadError
             s.push('\n');
             continue;
         };
+        if let Shape::Formula(f) = shape {
+            // fuzzylite's `Function` of `x`; a height goes into the text.
+            let text = String::from(f.clone());
+            if !plain(&text) {
+                let item = format!("term `{}` of `{variable}`", t.name());
+                return Err(cannot(
+                    item,
+                    "a formula with `#`, `:` or a line break cannot be written",
+                ));
+            }
+            let _ = writeln!(s, "  term: {} Function {text}", t.name());
+            continue;
+        }
         let info = shape.info();
         let Some(f) = info.fuzzylite().first() else {
             let item = format!("term `{}` of `{variable}`", t.name());

@@ -152,8 +152,12 @@ impl Source<'_> {
                     Ok(f) => Ok(Term::function(name, f)),
                     Err(e) => Err(at(&name, e)),
                 },
-                RawTerm::Formula(text) => match Function::formula(text) {
+                RawTerm::Formula(text) if weighted => match Function::formula(text) {
                     Ok(f) => Ok(Term::function(name, f)),
+                    Err(e) => Err(at(&name, e)),
+                },
+                RawTerm::Formula(text) => match RawShape::formula(text).build() {
+                    Ok(shape) => Ok(Term::new(name, shape)),
                     Err(e) => Err(at(&name, e)),
                 },
             })

@@ -9,7 +9,7 @@ use serde::de::{self, DeserializeSeed, EnumAccess, MapAccess, VariantAccess, Vis
 use serde::{Deserialize, Deserializer};
 
 use crate::ShapeError;
-use crate::term::{Shape, ShapeInfo};
+use crate::term::{FormulaShape, Shape, ShapeInfo};
 
 /// An identifier (a variant or field name), read with `deserialize_identifier`: `ron` reads
 /// a `String` only from a quoted string.
@@ -45,11 +45,14 @@ pub(crate) struct RawShape {
     /// Parameters in the order of [`ShapeInfo::fields`] (all present but `height`, checked
     /// when read).
     params: Vec<Option<Param>>,
+    /// The text of a `Formula("…")` (then `params` is empty).
+    formula: Option<String>,
 }
 
 /// An output term as written: a shape (a weighted output's `Constant` is read as one and
-/// becomes a Takagi–Sugeno constant in `convert`), or a Takagi–Sugeno `Linear` or
-/// `Formula("…")`, not yet validated.
+/// becomes a Takagi–Sugeno constant in `convert`), a Takagi–Sugeno `Linear`, or a
+/// `Formula("…")` (a Takagi–Sugeno formula of the inputs in a weighted output, a membership
+/// function of `x` elsewhere, decided in `convert`), not yet validated.
 #[derive(Debug, Clone)]
 pub(crate) enum RawTerm {
     Shape(RawShape),
@@ -72,13 +75,13 @@ impl<'de> Deserialize<'de> for RawTerm {
     }
 }
 
-/// The shape names, `Linear` and `Formula`, for `unknown variant` messages (made once;
-/// `ron` wants a `'static` list).
+/// The shape names (`Formula` among them) and `Linear`, for `unknown variant` messages
+/// (made once; `ron` wants a `'static` list).
 fn term_names() -> &'static [&'static str] {
     static NAMES: std::sync::OnceLock<&'static [&'static str]> = std::sync::OnceLock::new();
     NAMES.get_or_init(|| {
         let mut v = ShapeInfo::names().to_vec();
-        v.extend([LINEAR, FORMULA]);
+        v.push(LINEAR);
         v.leak()
     })
 }
@@ -122,8 +125,21 @@ impl RawShape {
         }
     }
 
-    /// Validates the parameters through the shape's positional constructor.
+    /// A `Formula("…")` membership function of `x`.
+    pub(crate) fn formula(text: String) -> Self {
+        RawShape {
+            info: ShapeInfo::find(FORMULA).unwrap_or(&ShapeInfo::all()[0]),
+            params: Vec::new(),
+            formula: Some(text),
+        }
+    }
+
+    /// Validates the parameters through the shape's positional constructor (a formula
+    /// through [`FormulaShape::new`]).
     pub(crate) fn build(&self) -> Result<Shape, ShapeError> {
+        if let Some(text) = &self.formula {
+            return FormulaShape::new(text.as_str()).map(Shape::from);
+        }
         let mut flat = Vec::with_capacity(self.params.len());
         for p in self.params.iter().flatten() {
             match p {
@@ -152,6 +168,9 @@ impl<'de> Visitor<'de> for ShapeVisitor {
 
     fn visit_enum<A: EnumAccess<'de>>(self, data: A) -> Result<RawShape, A::Error> {
         let (Ident(name), variant) = data.variant::<Ident>()?;
+        if name == FORMULA {
+            return variant.newtype_variant::<String>().map(RawShape::formula);
+        }
         let Some(info) = ShapeInfo::find(&name) else {
             return Err(de::Error::unknown_variant(&name, ShapeInfo::names()));
         };
@@ -206,6 +225,7 @@ impl<'de> Visitor<'de> for Params {
         Ok(RawShape {
             info: self.info,
             params,
+            formula: None,
         })
     }
 }
@@ -249,10 +269,18 @@ mod tests {
     #[test]
     fn every_registered_shape_reads_back() {
         for info in ShapeInfo::all() {
-            let shape = info.build(info.example()).unwrap();
+            let shape = info.example_shape();
             for s in [shape.clone(), shape.with_height(0.5).unwrap()] {
                 let text = super::super::options().to_string(&s).unwrap();
                 let back = read(&text).unwrap().build().unwrap();
+                if s.kind_name() == "Formula" {
+                    // A formula's height is written into its text: the same degrees.
+                    use crate::term::MembershipFunction;
+                    for x in [-1.0, 0.0, 0.3, 0.5, 1.0] {
+                        assert_eq!(back.membership(x), s.membership(x), "{text}");
+                    }
+                    continue;
+                }
                 assert_eq!(back, s, "{text}");
             }
         }
