@@ -166,6 +166,31 @@ const EXCEPTIONS: &[(&str, &str, &str, &str, &[usize])] = &[
     ),
     // Sigmoid at degree 1: inf in pyfuzzylite 8, the range end here (cause F.4).
     ("K3", "12_tsukamoto", "pyfuzzylite", "t_sig", &[9]),
+    // A `Function` membership of x outside [0, 1] (the input `level` outside its range):
+    // the tools use the raw value (1.5, 1.44, 2.25; pyfuzzylite also fires −0.2 and −0.5),
+    // the crate clamps it to [0, 1].
+    ("F2", "20_function_terms", "fuzzylite6", "p_low", &[16, 17]),
+    (
+        "F2",
+        "20_function_terms",
+        "fuzzylite6",
+        "p_high",
+        &[18, 19, 20],
+    ),
+    (
+        "F2",
+        "20_function_terms",
+        "pyfuzzylite",
+        "p_low",
+        &[16, 17, 18, 19, 20],
+    ),
+    (
+        "F2",
+        "20_function_terms",
+        "pyfuzzylite",
+        "p_high",
+        &[18, 19, 20],
+    ),
 ];
 
 const TOLERANCE: f64 = 1e-6;
@@ -250,7 +275,7 @@ fn compare(
 #[test]
 fn the_corpus_loads_or_names_what_is_missing() {
     let files = corpus();
-    assert_eq!(files.len(), 19, "the corpus README lists 19 engines");
+    assert_eq!(files.len(), 20, "the corpus README lists 20 engines");
     let mut report = Vec::new();
     let mut loaded = 0;
     let mut checked = 0;
@@ -339,7 +364,7 @@ fn the_corpus_loads_or_names_what_is_missing() {
     }
     println!("{}", report.join("\n"));
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    assert_eq!(loaded, 2 * (19 - UNSUPPORTED.len()) - no_reference);
+    assert_eq!(loaded, 2 * (20 - UNSUPPORTED.len()) - no_reference);
     println!("{checked} cells compared");
     assert!(checked > 0);
 }

@@ -165,6 +165,41 @@ fn f1_formulas_read_as_c_math() -> Result<(), fuzzy::Error> {
     Ok(())
 }
 
+/// F2: a `Function` used as a membership function of `x` gives a degree in [0, 1] (fuzzylite
+/// uses the formula's raw value: 1.5 at level −5 in `20_function_terms`, and pyfuzzylite 8
+/// fires a rule at −0.2); it names only `x` (fuzzylite lets it read other variables).
+#[test]
+fn f2_membership_formulas_are_clamped_degrees_of_x() -> Result<(), fuzzy::Error> {
+    let fll = |low: &str| {
+        format!(
+            "Engine: f2\nInputVariable: level\n  range: 0 10\n  lock-range: false\n  \
+             term: low Function {low}\nOutputVariable: p\n  range: 0 2\n  \
+             defuzzifier: WeightedSum TakagiSugeno\n  term: one Constant 1\n\
+             RuleBlock: b\n  rule: if level is low then p is one\n"
+        )
+    };
+    let e = Engine::from_str_as(FileFormat::Fll, &fll("1 - x / 10"))?;
+    // In the range the degree is the formula's value, as in both tools.
+    assert_eq!(e.evaluate(&[2.5])?, [0.75]);
+    // Outside [0, 1]: clamped (the tools give 1.5, and −0.2 from pyfuzzylite 8 at 12).
+    assert_eq!(e.evaluate(&[-5.0])?, [1.0]);
+    assert!(matches!(
+        e.evaluate(&[12.0]),
+        Err(EvalError::NoRuleFired { .. })
+    ));
+    // A formula with no value there (NaN) is degree 0, not a NaN in the rule base.
+    let s = Engine::from_str_as(FileFormat::Fll, &fll("sqrt(x - 5)"))?;
+    assert!(matches!(
+        s.evaluate(&[4.0]),
+        Err(EvalError::NoRuleFired { .. })
+    ));
+    assert_eq!(s.evaluate(&[5.25])?, [0.5]);
+    // Another variable's name is an error at its place, not a degree that depends on it.
+    let err = Engine::from_str_as(FileFormat::Fll, &fll("1 - level / 10")).unwrap_err();
+    assert!(err.to_string().contains("only `x`"), "{err}");
+    Ok(())
+}
+
 /// A one-input `.fll` engine with `a` in [0, 1] (term `hi` = Ramp 0 1), one Takagi–Sugeno
 /// output `y` (WeightedSum, Constants `c1` = 1, `c10` = 10, `c100` = 100, `c1000` = 1000,
 /// `default: 0.25`) and one rule block with `activation` and `rules`.
