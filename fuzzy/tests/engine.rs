@@ -61,9 +61,10 @@ fn malformed_rule_text_names_column_and_word() {
         panic!("{e:?}")
     };
     assert_eq!((rule, column, found.as_str()), (1, 13, "`than`"));
+    // The field is the index; the message counts from 1, as `fuzzy check` does.
     let msg = e.to_string();
     assert!(
-        msg.contains("rule 1, column 13") && msg.contains("`than`"),
+        msg.contains("rule 2, column 13") && msg.contains("`than`"),
         "{msg}"
     );
 }

@@ -7,13 +7,15 @@ use crate::suggest::{Names, Suggestion};
 /// A rule that cannot be parsed or whose names do not resolve.
 ///
 /// `rule` is the rule's index in its rule base (0-based) and `column` the 1-based
-/// character column in the rule text.
+/// character column in the rule text. Messages number rules from 1, as `fuzzy check`,
+/// MATLAB and fuzzylite do (`rule 1` is index 0).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum RuleError {
     /// The text does not follow the rule grammar.
     #[error(
-        "rule {rule}, column {column}: expected {expected}, found {found} in `{text}`",
+        "rule {number}, column {column}: expected {expected}, found {found} in `{text}`",
+        number = .rule + 1,
         found = crate::suggest::Clip(.found),
         text = crate::suggest::Excerpt(.text, *.column)
     )]
@@ -31,7 +33,8 @@ pub enum RuleError {
     },
     /// A variable name that the engine does not have (or of the wrong kind).
     #[error(
-        "rule {rule}, column {column}: unknown {kind} variable `{name}`{suggestion}; known: {known}; in `{text}`",
+        "rule {number}, column {column}: unknown {kind} variable `{name}`{suggestion}; known: {known}; in `{text}`",
+        number = .rule + 1,
         name = crate::suggest::Clip(.name),
         text = crate::suggest::Excerpt(.text, *.column)
     )]
@@ -53,7 +56,8 @@ pub enum RuleError {
     },
     /// A term name that the variable does not have.
     #[error(
-        "rule {rule}, column {column}: variable `{variable}` has no term `{term}`{suggestion}; known: {known}; in `{text}`",
+        "rule {number}, column {column}: variable `{variable}` has no term `{term}`{suggestion}; known: {known}; in `{text}`",
+        number = .rule + 1,
         variable = crate::suggest::Clip(.variable),
         term = crate::suggest::Clip(.term),
         text = crate::suggest::Excerpt(.text, *.column)
@@ -77,7 +81,8 @@ pub enum RuleError {
     /// A variable used on the wrong side of a rule (an output in the `if` part or an input
     /// in the `then` part).
     #[error(
-        "rule {rule}, column {column}: `{name}` is an {actual} variable, but {expected} variables are expected here; in `{text}`",
+        "rule {number}, column {column}: `{name}` is an {actual} variable, but {expected} variables are expected here; in `{text}`",
+        number = .rule + 1,
         name = crate::suggest::Clip(.name),
         text = crate::suggest::Excerpt(.text, *.column)
     )]
@@ -96,13 +101,13 @@ pub enum RuleError {
         actual: &'static str,
     },
     /// A rule built in code with no consequent.
-    #[error("rule {rule} has no consequent")]
+    #[error("rule {} has no consequent", .rule + 1)]
     NoConsequent {
         /// Index of the rule in its rule base.
         rule: usize,
     },
     /// A rule built in code nested deeper than the engine accepts.
-    #[error("rule {rule} is nested deeper than {max} levels")]
+    #[error("rule {} is nested deeper than {max} levels", .rule + 1)]
     TooDeep {
         /// Index of the rule in its rule base.
         rule: usize,
@@ -111,7 +116,8 @@ pub enum RuleError {
     },
     /// A rule weight outside `[0, 1]` (or NaN).
     #[error(
-        "rule {rule}, column {column}: weight must be in [0, 1] (got {weight}); in `{text}`",
+        "rule {number}, column {column}: weight must be in [0, 1] (got {weight}); in `{text}`",
+        number = .rule + 1,
         text = crate::suggest::Excerpt(.text, *.column)
     )]
     Weight {
