@@ -7,7 +7,9 @@
 //! cargo bench --bench engine -- 'paper_pd_ts|matlab_101'
 //! ```
 //!
-//! `engine/paper_pd_ts/evaluate_into`: its zero-order Takagi–Sugeno version (7 constants).
+//! `engine/paper_pd_ts/evaluate_into`: its zero-order Takagi–Sugeno version (7 constants);
+//! `engine/paper_pd_ts/fuzzify_only`: its ten input degrees alone, the floor under any
+//! evaluation of it.
 
 #[path = "../fuzzy/tests/common/paper.rs"]
 mod paper;
@@ -103,6 +105,27 @@ fn takagi_sugeno(c: &mut Criterion, inputs: &[[f64; 2]]) {
             k = (k + 1) % inputs.len();
             let _ = engine.evaluate_into(black_box(&inputs[k]), &mut scratch, &mut out);
             black_box(out[0])
+        });
+    });
+    // The floor under any evaluation of this engine: the ten input degrees alone (two
+    // inputs × five Gaussian or two-sided Gaussian terms, std's `exp`), nothing else.
+    let terms: Vec<Vec<fuzzy::term::Shape>> = engine
+        .inputs()
+        .iter()
+        .map(|v| v.terms.iter().filter_map(|t| t.shape().cloned()).collect())
+        .collect();
+    group.bench_function("fuzzify_only", |b| {
+        b.iter(|| {
+            use fuzzy::term::MembershipFunction;
+            k = (k + 1) % inputs.len();
+            let x = black_box(&inputs[k]);
+            let mut sum = 0.0;
+            for (shapes, &xi) in terms.iter().zip(x) {
+                for s in shapes {
+                    sum += s.membership(xi);
+                }
+            }
+            black_box(sum)
         });
     });
     group.finish();
