@@ -73,6 +73,15 @@ pub enum NeverFires {
     /// Its antecedent is 0 on the whole input space; these propositions are 0 on their
     /// whole universe (inputs are clamped into it), given as `(variable, term)`.
     Antecedent(Vec<(String, String)>),
+    /// Its antecedent is an `and` of propositions on one variable whose conjunction is 0
+    /// at every point of that variable's universe (terms with disjoint supports, as in
+    /// `x is LOW and x is HIGH`): the variable and the propositions, in rule order.
+    Disjoint {
+        /// The input variable.
+        variable: String,
+        /// Its propositions in the `and` chain, as written (`x is very HIGH`).
+        propositions: Vec<String>,
+    },
 }
 
 /// The result of [`Engine::check`].
@@ -118,6 +127,14 @@ impl fmt::Display for Finding {
                         }
                         f.write_str(" is 0 on the whole universe")
                     }
+                    NeverFires::Disjoint {
+                        variable,
+                        propositions,
+                    } => write!(
+                        f,
+                        "`{}` is 0 on the whole universe of `{variable}`",
+                        propositions.join(" and ")
+                    ),
                 }
             }
             Finding::Duplicate { rule, text, first } => {
@@ -211,6 +228,68 @@ fn antecedent_bounds(
     }
 }
 
+/// The first input variable that an antecedent's top-level `and` chain names twice or more
+/// with a conjunction that is 0 at every sample of the variable's universe, with those
+/// propositions as written (the bounds of [`antecedent_bounds`] miss this: each proposition alone reaches 1).
+fn disjoint_conjunction(engine: &Engine, a: &Antecedent) -> Option<(String, Vec<String>)> {
+    fn leaves<'a>(a: &'a Antecedent, out: &mut Vec<&'a Proposition>) {
+        match a {
+            Antecedent::And(l, r) => {
+                leaves(l, out);
+                leaves(r, out);
+            }
+            Antecedent::Is(p) => out.push(p),
+            // `or` and `not` can fire without every part: not a plain conjunction.
+            Antecedent::Or(..) | Antecedent::Not(_) => {}
+        }
+    }
+    if !matches!(a, Antecedent::And(..)) {
+        return None;
+    }
+    let mut props = Vec::new();
+    leaves(a, &mut props);
+    let t = engine.spec().rules.conjunction;
+    for (k, first) in props.iter().enumerate() {
+        let same: Vec<&Proposition> = props
+            .iter()
+            .filter(|p| p.variable == first.variable && p.term.is_some())
+            .copied()
+            .collect();
+        // Each variable once, from its first proposition.
+        if same.len() < 2 || props[..k].iter().any(|p| p.variable == first.variable) {
+            continue;
+        }
+        let var = engine.inputs().iter().find(|v| v.name == first.variable)?;
+        let terms: Option<Vec<&Term>> = same
+            .iter()
+            .map(|p| {
+                let name = p.term.as_deref()?;
+                var.terms.iter().find(|t| t.name() == name)
+            })
+            .collect();
+        let terms = terms?;
+        let degree = |p: &Proposition, term: &Term, x: f64| {
+            p.hedges
+                .iter()
+                .rev()
+                .fold(term.membership(x), |v, h| h.apply(v))
+        };
+        let Universe { min, max } = var.range;
+        let never = linspace(min, max, SUPPORT_SAMPLES).into_iter().all(|x| {
+            let mut d = 1.0;
+            for (p, term) in same.iter().zip(&terms) {
+                d = t.compute(d, degree(p, term, x));
+            }
+            d <= 0.0
+        });
+        if never {
+            let text = same.iter().map(ToString::to_string).collect();
+            return Some((first.variable.clone(), text));
+        }
+    }
+    None
+}
+
 fn uses(a: &Antecedent, out: &mut Vec<(String, String)>) {
     match a {
         Antecedent::Is(p) => {
@@ -246,9 +325,10 @@ fn unused_terms(
 
 impl Engine {
     /// Lints the rule base: the coverage check ([`Engine::coverage`] on `points_per_input`
-    /// points per input), terms no rule uses, rules that can never fire (weight 0, or an
+    /// points per input), terms no rule uses, rules that can never fire (weight 0, an
     /// antecedent that is 0 on the whole input space, e.g. a term whose support lies outside
-    /// its universe), rules that repeat an earlier antecedent and consequents, and rules that
+    /// its universe, or an `and` of terms of one variable that are never above 0 together,
+    /// `x is LOW and x is HIGH`; both on 4097 samples of each universe), rules that repeat an earlier antecedent and consequents, and rules that
     /// repeat an earlier antecedent with another term for the same output.
     ///
     /// Antecedents are compared as written (`a and b` and `b and a` are not the same).
@@ -319,6 +399,16 @@ impl Engine {
                     rule: i,
                     text: text.clone(),
                     reason: NeverFires::Antecedent(zero),
+                });
+            } else if let Some((variable, propositions)) = disjoint_conjunction(self, &r.antecedent)
+            {
+                findings.push(Finding::NeverFires {
+                    rule: i,
+                    text: text.clone(),
+                    reason: NeverFires::Disjoint {
+                        variable,
+                        propositions,
+                    },
                 });
             }
             let key = r.antecedent.to_string();

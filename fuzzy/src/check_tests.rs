@@ -99,3 +99,59 @@ fn gaps_come_first_and_not_of_a_zero_term_fires() {
             .starts_with("gap: output `y`: no rule fires for x in [0.3, 0.7]")
     );
 }
+
+/// `x is LOW and x is HIGH` with supports that overlap on (0.4, 0.6) can fire; with
+/// disjoint supports it cannot, whatever hedges and other propositions the chain has.
+#[test]
+fn an_and_of_disjoint_terms_of_one_variable_never_fires() {
+    let e = base()
+        .rule("if x is LOW and x is HIGH then y is A")
+        .rule("if x is LOW and z is ANY and x is very HIGH then y is B")
+        .rule("if x is SPARE and x is LOW then y is C")
+        .build()
+        .unwrap();
+    let overlapping = e.check(21);
+    let never: Vec<&Finding> = overlapping
+        .findings
+        .iter()
+        .filter(|f| matches!(f, Finding::NeverFires { .. }))
+        .collect();
+    assert_eq!(never, Vec::<&Finding>::new());
+    let disjoint = Engine::builder()
+        .input(
+            InputVariable::new("x", 0.0, 1.0)
+                .term("LOW", Triangle::new(-1.0, 0.0, 0.4).unwrap())
+                .term("HIGH", Triangle::new(0.6, 1.0, 2.0).unwrap())
+                .term("MID", Triangle::new(0.3, 0.5, 0.7).unwrap()),
+        )
+        .input(InputVariable::new("z", 0.0, 1.0).term("ANY", Constant::new(1.0).unwrap()))
+        .output(
+            OutputVariable::new("y", 0.0, 1.0)
+                .term("A", Triangle::new(0.0, 0.25, 0.5).unwrap())
+                .term("B", Triangle::new(0.5, 0.75, 1.0).unwrap()),
+        )
+        .rule("if x is LOW then y is A")
+        .rule("if x is HIGH then y is B")
+        .rule("if z is ANY and x is LOW and x is very HIGH then y is A")
+        .rule("if x is LOW and x is MID then y is B")
+        .rule("if x is LOW or x is HIGH then y is B")
+        .rule("if x is MID and x is not MID then y is A")
+        .build()
+        .unwrap();
+    let c = disjoint.check(21);
+    let text: Vec<String> = c.findings.iter().map(ToString::to_string).collect();
+    assert_eq!(
+        text,
+        [
+            // x = 0.5: LOW and HIGH are 0 there, and MID and not MID are 1 and 0.
+            "gap: output `y`: no rule fires for x in [0.5, 0.5], z in [0, 1] (21 grid points)".to_string(),
+            "rule 3 `if z is ANY and x is LOW and x is very HIGH then y is A`: can never fire: `x is LOW and x is very HIGH` is 0 on the whole universe of `x`".into(),
+        ][..],
+        "LOW and MID overlap on (0.3, 0.4); `or` and `x is MID and x is not MID` (0.5 at MID's half heights) can fire"
+    );
+    assert!(matches!(
+        &c.findings[1],
+        Finding::NeverFires { rule: 2, reason: NeverFires::Disjoint { variable, propositions }, .. }
+            if variable == "x" && propositions == &["x is LOW".to_string(), "x is very HIGH".to_string()]
+    ));
+}
