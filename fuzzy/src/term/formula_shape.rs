@@ -153,6 +153,8 @@ impl TryFrom<String> for FormulaShape {
 
 /// The text. A height h below 1 is written into the text as `min(h, h * (text))`, which
 /// reads back (at height 1) as the same degree for every x, bit for bit: h · clamp(f, 0, 1).
+/// (The wrapper adds 14 or more characters and two levels of nesting, so a text within that
+/// of the limits of [`Formula::new`] is refused when it is read back, never changed.)
 impl From<FormulaShape> for String {
     fn from(f: FormulaShape) -> String {
         if f.height == 1.0 {
