@@ -230,7 +230,8 @@ fn antecedent_bounds(
 
 /// The first input variable that an antecedent's top-level `and` chain names twice or more
 /// with a conjunction that is 0 at every sample of the variable's universe, with those
-/// propositions as written (the bounds of [`antecedent_bounds`] miss this: each proposition alone reaches 1).
+/// propositions as written (the bounds of [`antecedent_bounds`] miss this: each proposition
+/// alone reaches 1).
 fn disjoint_conjunction(engine: &Engine, a: &Antecedent) -> Option<(String, Vec<String>)> {
     fn leaves<'a>(a: &'a Antecedent, out: &mut Vec<&'a Proposition>) {
         match a {
@@ -259,7 +260,9 @@ fn disjoint_conjunction(engine: &Engine, a: &Antecedent) -> Option<(String, Vec<
         if same.len() < 2 || props[..k].iter().any(|p| p.variable == first.variable) {
             continue;
         }
-        let var = engine.inputs().iter().find(|v| v.name == first.variable)?;
+        let Some(var) = engine.inputs().iter().find(|v| v.name == first.variable) else {
+            continue;
+        };
         let terms: Option<Vec<&Term>> = same
             .iter()
             .map(|p| {
@@ -267,7 +270,9 @@ fn disjoint_conjunction(engine: &Engine, a: &Antecedent) -> Option<(String, Vec<
                 var.terms.iter().find(|t| t.name() == name)
             })
             .collect();
-        let terms = terms?;
+        let Some(terms) = terms else {
+            continue;
+        };
         let degree = |p: &Proposition, term: &Term, x: f64| {
             p.hedges
                 .iter()
@@ -328,8 +333,9 @@ impl Engine {
     /// points per input), terms no rule uses, rules that can never fire (weight 0, an
     /// antecedent that is 0 on the whole input space, e.g. a term whose support lies outside
     /// its universe, or an `and` of terms of one variable that are never above 0 together,
-    /// `x is LOW and x is HIGH`; both on 4097 samples of each universe), rules that repeat an earlier antecedent and consequents, and rules that
-    /// repeat an earlier antecedent with another term for the same output.
+    /// `x is LOW and x is HIGH`; both on 4097 samples of each universe), rules that repeat
+    /// an earlier antecedent and consequents, and rules that repeat an earlier antecedent
+    /// with another term for the same output.
     ///
     /// Antecedents are compared as written (`a and b` and `b and a` are not the same).
     /// "Never fires" is decided on 4097 points per universe, so a term narrower than that

@@ -135,7 +135,8 @@ macro_rules! shapes {
             build: build::<shape_type!($variant $(, $ty)?)>,
         },)+];
 
-        pub(super) const NAMES: &[&str] = &[$(<shape_type!($variant $(, $ty)?) as Positional>::NAME,)+];
+        pub(super) const NAMES: &[&str] =
+            &[$(<shape_type!($variant $(, $ty)?) as Positional>::NAME,)+];
 
         $(
             impl From<shape_type!($variant $(, $ty)?)> for Shape {
