@@ -197,8 +197,9 @@ impl ShapeInfo {
     ///
     /// # Errors
     ///
-    /// [`ShapeError::Arity`] for the wrong number of values, and whatever the shape's
-    /// constructor rejects.
+    /// [`ShapeError::Arity`] for the wrong number of values, whatever the shape's
+    /// constructor rejects, and [`ShapeError::NotPositional`] for
+    /// [`FormulaShape`](super::FormulaShape), which is its text, not numbers.
     pub fn build(&self, params: &[f64]) -> Result<Shape, ShapeError> {
         (self.build)(params)
     }

@@ -83,7 +83,8 @@ macro_rules! shapes {
             }
 
             /// The positional parameters (see [`ShapeInfo`]), followed by the height unless
-            /// it is 1: `ShapeInfo::build` of them gives the shape back.
+            /// it is 1: `ShapeInfo::build` of them gives the shape back. Empty for
+            /// [`FormulaShape`], whose parameter is its text.
             #[must_use]
             pub fn params(&self) -> Vec<f64> {
                 match self {
