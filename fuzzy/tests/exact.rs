@@ -16,13 +16,6 @@ use fuzzy::term::{
 use fuzzy::{Engine, EngineSpec, Error, InputVariable, OutputVariable, SpecError};
 use proptest::prelude::*;
 
-fn paper_exact(d: DefuzzifierKind) -> Engine {
-    paper::builder(Sampling::exact(), d)
-        .unwrap()
-        .build()
-        .unwrap()
-}
-
 /// tests/exact/paper_reference.csv: e, de, centroid, bisector of the paper controller from
 /// mpmath quadrature (tests/exact/reference.py), 10,273 inputs.
 fn reference() -> Vec<[f64; 4]> {
@@ -41,8 +34,8 @@ fn reference() -> Vec<[f64; 4]> {
 fn paper_controller_matches_the_independent_reference_to_1e_9() {
     let rows = reference();
     assert!(rows.len() >= 10_000, "{} rows", rows.len());
-    let c = paper_exact(DefuzzifierKind::Centroid(Centroid::default()));
-    let b = paper_exact(DefuzzifierKind::Bisector(Bisector::default()));
+    let c = paper::exact(DefuzzifierKind::Centroid(Centroid::default())).unwrap();
+    let b = paper::exact(DefuzzifierKind::Bisector(Bisector::default())).unwrap();
     let (mut sc, mut sb) = (c.scratch(), b.scratch());
     let mut out = [0.0];
     let (mut worst_c, mut worst_b) = (0.0_f64, 0.0_f64);
@@ -59,7 +52,7 @@ fn paper_controller_matches_the_independent_reference_to_1e_9() {
 #[test]
 fn paper_controller_is_odd_bit_for_bit_and_zero_at_the_origin() {
     for d in [Method::Centroid, Method::Bisector, Method::MeanOfMaximum] {
-        let engine = paper_exact(fuzzy::defuzz::Profile::Default.defuzzifier(d));
+        let engine = paper::exact(fuzzy::defuzz::Profile::Default.defuzzifier(d)).unwrap();
         let mut s = engine.scratch();
         let mut out = [0.0];
         engine.evaluate_into(&[0.0, 0.0], &mut s, &mut out).unwrap();
@@ -89,7 +82,7 @@ proptest! {
     /// the change with room to spare, and a jump would be far above it.
     #[test]
     fn exact_outputs_are_continuous(e in -1.0f64..1.0, de in -1.0f64..1.0, t in -1.0f64..1.0) {
-        let engine = paper_exact(DefuzzifierKind::Bisector(Bisector::default()));
+        let engine = paper::exact(DefuzzifierKind::Bisector(Bisector::default())).unwrap();
         let d = 1e-7 * t;
         let a = engine.evaluate(&[e, de])?[0];
         let b = engine.evaluate(&[e + d, de - d])?[0];
@@ -343,7 +336,7 @@ fn exact_sampling_round_trips_through_ron() {
     assert_eq!(back, spec);
     let engine = Engine::from_spec(back).unwrap();
     assert!(engine.is_exact(0) && engine.grid(0).is_none());
-    let reference = paper_exact(DefuzzifierKind::Bisector(Bisector::default()));
+    let reference = paper::exact(DefuzzifierKind::Bisector(Bisector::default())).unwrap();
     let (a, b) = (
         engine.evaluate(&[0.3, -0.6]).unwrap(),
         reference.evaluate(&[0.3, -0.6]).unwrap(),
@@ -354,7 +347,7 @@ fn exact_sampling_round_trips_through_ron() {
 #[test]
 fn batch_is_row_by_row_bit_for_bit() {
     for engine in [
-        paper_exact(DefuzzifierKind::Bisector(Bisector::default())),
+        paper::exact(DefuzzifierKind::Bisector(Bisector::default())).unwrap(),
         paper::engine().unwrap(),
     ] {
         let rows: Vec<f64> = (0..500)
@@ -386,7 +379,7 @@ fn batch_is_row_by_row_bit_for_bit() {
 #[test]
 fn parallel_batch_equals_serial_bit_for_bit() {
     for engine in [
-        paper_exact(DefuzzifierKind::Bisector(Bisector::default())),
+        paper::exact(DefuzzifierKind::Bisector(Bisector::default())).unwrap(),
         paper::engine().unwrap(),
     ] {
         let rows: Vec<f64> = (0..2000)

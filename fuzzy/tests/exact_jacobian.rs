@@ -12,18 +12,11 @@ use fuzzy::term::Triangle;
 use fuzzy::{Engine, InputVariable, OutputVariable};
 use proptest::prelude::*;
 
-fn paper_exact(d: DefuzzifierKind) -> Engine {
-    paper::builder(Sampling::exact(), d)
-        .unwrap()
-        .build()
-        .unwrap()
-}
-
 #[test]
 fn jacobian_matches_finite_differences() {
     for engine in [
-        paper_exact(DefuzzifierKind::Centroid(Centroid::default())),
-        paper_exact(DefuzzifierKind::Bisector(Bisector::default())),
+        paper::exact(DefuzzifierKind::Centroid(Centroid::default())).unwrap(),
+        paper::exact(DefuzzifierKind::Bisector(Bisector::default())).unwrap(),
     ] {
         let mut s = engine.scratch();
         let mut j = [0.0; 2];
@@ -111,11 +104,11 @@ proptest! {
         de in -0.95f64..0.95,
         bisector in any::<bool>(),
     ) {
-        let engine = paper_exact(if bisector {
+        let engine = paper::exact(if bisector {
             DefuzzifierKind::Bisector(Bisector::default())
         } else {
             DefuzzifierKind::Centroid(Centroid::default())
-        });
+        }).unwrap();
         let mut s = engine.scratch();
         let mut j = [0.0; 2];
         engine.jacobian_into(&[e, de], &mut s, &mut j)?;
@@ -140,7 +133,7 @@ proptest! {
 fn exact_jacobian_at_a_tie_is_the_right_derivative() {
     // At the origin terms tie (α_NM = α_NS = μ_N(0), mirrored rules fire equally): the
     // columns are the derivatives in the +x_i direction, the limit of y(h)/h (y(0) = 0).
-    let engine = paper_exact(DefuzzifierKind::Bisector(Bisector::default()));
+    let engine = paper::exact(DefuzzifierKind::Bisector(Bisector::default())).unwrap();
     let mut j = [0.0; 2];
     engine
         .jacobian_into(&[0.0, 0.0], &mut engine.scratch(), &mut j)

@@ -101,6 +101,11 @@ pub fn engine() -> Result<Engine, Error> {
     .build()
 }
 
+/// The paper controller with exact inference (`Sampling::exact()`) and `defuzzifier`.
+pub fn exact(defuzzifier: DefuzzifierKind) -> Result<Engine, Error> {
+    builder(Sampling::exact(), defuzzifier)?.build()
+}
+
 /// The centres of the Table-1 output sets (docs/PAPER.md §2), NB … PB: the constants of the
 /// zero-order Takagi–Sugeno version.
 pub const OUTPUT_CENTRES: [f64; 7] = [-0.9, -0.55, -0.2, 0.0, 0.2, 0.55, 0.9];
